@@ -20,7 +20,7 @@
 #include "app/commands/bench_dt_study.hpp"
 #include "app/commands/bench_thermostat.hpp"
 #include "app/commands/commands.hpp"
-#include "app/process_stats.hpp"
+#include "app/commands/process_stats.hpp"
 #include "md/engine_instances.hpp"
 #include "md/init/initial_state.hpp"
 

@@ -19,7 +19,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/process_stats.hpp"
+#include "app/commands/process_stats.hpp"
 #include "md/engine_instances.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/thermostats/defaults.hpp"
