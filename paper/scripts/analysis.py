@@ -1,0 +1,178 @@
+"""Reading haff's HDF5 results and the estimators behind the report: decay rates of C-bar fitted
+in a lag window, in the collision clock and in real time, with jackknife errors over realisations.
+
+Why the jackknife: the points of one C-bar curve come from the same realisations, so their errors
+are strongly correlated and a weighted least-squares error would be far too small. Leaving out one
+realisation at a time and refitting the ensemble mean gives an error that includes those
+correlations (Efron & Stein, Ann. Stat. 9, 586 (1981); Miller, Biometrika 61, 1 (1974)).
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+
+@dataclass
+class Series:
+    tau: np.ndarray          # [S]
+    time: np.ndarray         # [S] mean production time at each tau
+    value: np.ndarray        # [S, ...] ensemble mean
+    error: np.ndarray        # [S, ...] standard error
+    per_realisation: np.ndarray       # [R, S, ...]
+    time_per_realisation: np.ndarray  # [R, S]
+
+
+@dataclass
+class TwoTime:
+    waiting_time: np.ndarray  # [W]
+    lag: np.ndarray           # [L]
+    value: np.ndarray         # [W, L]
+    error: np.ndarray
+    count: np.ndarray
+    per_realisation: np.ndarray  # [R, W, L]
+
+
+@dataclass
+class Result:
+    path: Path
+    config: dict
+    provenance: dict
+    temperature: Series
+    moments: Series
+    collision_rate: Series
+    cbar: TwoTime
+    snapshot: tuple[np.ndarray, np.ndarray] | None  # positions, velocities of realisation 0 at tau = 0
+
+
+def _series(g) -> Series:
+    return Series(tau=g["tau"][:], time=g["time"][:], value=g["value"][:], error=g["error"][:],
+                  per_realisation=g["value_per_realisation"][:], time_per_realisation=g["time_per_realisation"][:])
+
+
+def load(path: Path) -> Result:
+    with h5py.File(path, "r") as f:
+        text = f["parameters/config_toml"][()]
+        cfg = tomllib.loads(text.decode() if isinstance(text, bytes) else text)
+        prov = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f["parameters/provenance"].attrs.items()}
+        g = f["dynamics/all/velocity_autocorrelation_normalised"]
+        cbar = TwoTime(waiting_time=g["waiting_time"][:], lag=g["lag_time"][:], value=g["value"][:],
+                       error=g["error"][:], count=g["count"][:], per_realisation=g["value_per_realisation"][:])
+        snap = None
+        if "particles/all/position" in f:
+            snap = (f["particles/all/position/value"][0], f["particles/all/velocity/value"][0])
+        return Result(path=path, config=cfg, provenance=prov, temperature=_series(f["observables/temperature"]),
+                      moments=_series(f["observables/velocity_moments"]),
+                      collision_rate=_series(f["observables/collision_rate"]), cbar=cbar, snapshot=snap)
+
+
+def shared_state_check(results: dict[str, Result]) -> dict:
+    """Do all runs start production from the same equilibrated states, bit for bit?
+
+    Compares, across runs, every realisation's <c^2>, <c^4> and a2 at production tau = 0 and
+    realisation 0's positions and velocities there."""
+    names = list(results)
+    ref = results[names[0]]
+    i0 = int(np.flatnonzero(ref.moments.tau == 0.0)[0])
+    out = {"reference": names[0], "realisations": int(ref.moments.per_realisation.shape[0]), "runs": {}}
+    ok = True
+    for name in names[1:]:
+        res = results[name]
+        j0 = int(np.flatnonzero(res.moments.tau == 0.0)[0])
+        a, b = ref.moments.per_realisation[:, i0], res.moments.per_realisation[:, j0]
+        k = min(len(a), len(b))
+        moments_equal = bool(np.array_equal(a[:k], b[:k]))
+        snap_equal = None
+        if ref.snapshot is not None and res.snapshot is not None:
+            snap_equal = bool(np.array_equal(ref.snapshot[0], res.snapshot[0]) and
+                              np.array_equal(ref.snapshot[1], res.snapshot[1]))
+        out["runs"][name] = {"moments_at_tau0_identical": moments_equal, "snapshot_identical": snap_equal}
+        ok &= moments_equal and snap_equal is not False
+    out["a2_at_tau0"] = [float(x) for x in ref.moments.per_realisation[:, i0, 2]]
+    out["ok"] = bool(ok)
+    return out
+
+
+# --- decay-rate fits -------------------------------------------------------------------------
+
+def _slope(x: np.ndarray, y: np.ndarray) -> float:
+    """Least-squares slope of log y against x through the first point's value (free intercept)."""
+    if len(x) < 2 or np.any(~np.isfinite(y)) or np.any(y <= 0):
+        return math.nan
+    A = np.vstack([x, np.ones_like(x)]).T
+    coef, *_ = np.linalg.lstsq(A, np.log(y), rcond=None)
+    return -float(coef[0])
+
+
+def jackknife(fn, per_realisation: np.ndarray) -> tuple[float, float]:
+    """fn(mean over the given realisations) -> number; returns (estimate on all, jackknife error)."""
+    R = per_realisation.shape[0]
+    full = fn(np.nanmean(per_realisation, axis=0))
+    if R < 2:
+        return full, math.nan
+    loo = np.array([fn(np.nanmean(np.delete(per_realisation, k, axis=0), axis=0)) for k in range(R)])
+    if np.any(~np.isfinite(loo)):
+        return full, math.nan
+    return full, float(math.sqrt((R - 1) / R * np.sum((loo - loo.mean()) ** 2)))
+
+
+@dataclass
+class Fit:
+    rate: float
+    error: float
+    window: tuple[float, float]
+
+
+def lag_window(lag: np.ndarray, window: tuple[float, float]) -> np.ndarray:
+    return (lag >= window[0] - 1e-9) & (lag <= window[1] + 1e-9)
+
+
+def fit_tau_clock(res: Result, w_index: int, window: tuple[float, float]) -> Fit:
+    """Decay rate per collision of C-bar(tau_w, tau_w + lag) for lag in the window."""
+    lag = res.cbar.lag
+    m = lag_window(lag, window) & (res.cbar.count[w_index] > 0)
+    x = lag[m]
+    rate, err = jackknife(lambda mean: _slope(x, mean), res.cbar.per_realisation[:, w_index, :][:, m])
+    return Fit(rate, err, window)
+
+
+def time_at(res: Result, taus: np.ndarray) -> np.ndarray:
+    """Per-realisation production time at the given tau (points of the tau grid): [R, len(taus)]."""
+    grid = res.temperature.tau
+    idx = np.searchsorted(grid, taus - 1e-9)
+    if np.any(idx >= len(grid)) or np.any(np.abs(grid[np.minimum(idx, len(grid) - 1)] - taus) > 1e-6):
+        raise ValueError(f"{res.path}: the tau grid lacks some tau_w + lag points")
+    return res.temperature.time_per_realisation[:, idx]
+
+
+def fit_t_clock(res: Result, w_index: int, window: tuple[float, float]) -> Fit:
+    """Decay rate per unit time of C-bar against t - t_w, same lag window (in tau) as fit_tau_clock."""
+    lag = res.cbar.lag
+    w = res.cbar.waiting_time[w_index]
+    m = lag_window(lag, window) & (res.cbar.count[w_index] > 0)
+    t = time_at(res, np.round(w + lag[m], 10))       # [R, M]
+    tw = time_at(res, np.array([w]))                  # [R, 1]
+    dt = t - tw
+    stacked = np.concatenate([res.cbar.per_realisation[:, w_index, :][:, m], dt], axis=1)
+    M = int(m.sum())
+    rate, err = jackknife(lambda mean: _slope(mean[M:], mean[:M]), stacked)
+    return Fit(rate, err, window)
+
+
+def fit_theory(lag: np.ndarray, x: np.ndarray, cbar: np.ndarray, window: tuple[float, float]) -> float:
+    m = lag_window(lag, window)
+    return _slope(x[m], cbar[m])
+
+
+def plateau(series: Series, tau_from: float, column: int | None = None) -> tuple[float, float]:
+    """Time average over tau >= tau_from of each realisation, then mean and standard error."""
+    m = series.tau >= tau_from
+    v = series.per_realisation[:, m] if column is None else series.per_realisation[:, m, column]
+    per = np.nanmean(v, axis=1)
+    R = len(per)
+    return float(per.mean()), (float(per.std(ddof=1) / math.sqrt(R)) if R > 1 else math.nan)

@@ -1,0 +1,245 @@
+"""`make figures`: run the paper's protocol (cached), compute theory, draw the figures, write the report.
+
+Usage: /usr/bin/python3 paper/scripts/make_figures.py BUILD_DIR SCALE
+Environment (all optional; `make figures VAR=value` passes them through):
+  R=k            realisations instead of the scale's number (results go to out/paper/<scale>-R<k>/)
+  ONLY_R=a,b     only these restitution coefficients (e.g. ONLY_R=0.80)
+  FREE=0|1       skip (0) or run (1) the free-cooling companions (default: paper/protocol.toml)
+  THREADS=k      realisations run at once (default: the scale's, 2)
+  FORCE=1        re-run a run whose cached output or checkpoint has another configuration
+  PAPER_OUT      cache root instead of out/paper;  PAPER_FIGURES  figure directory instead of out/figures
+  PAPER_PROTOCOL protocol file instead of paper/protocol.toml;  HAFF  the haff binary
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import numpy as np  # noqa: E402
+
+import analysis  # noqa: E402
+import figures  # noqa: E402
+import protocol as proto  # noqa: E402
+import report  # noqa: E402
+import runs as runner  # noqa: E402
+from theory import Theory  # noqa: E402
+
+REPO = HERE.parent.parent
+
+
+def env_list(name: str) -> list[float] | None:
+    v = os.environ.get(name, "").strip()
+    return [float(x) for x in v.replace(" ", ",").split(",") if x] if v else None
+
+
+def env_int(name: str) -> int | None:
+    v = os.environ.get(name, "").strip()
+    if not v:
+        return None
+    try:
+        k = int(v)
+    except ValueError:
+        raise SystemExit(f"make figures: {name}={v!r} is not an integer")
+    if k < 1:
+        raise SystemExit(f"make figures: {name}={v} must be at least 1")
+    return k
+
+
+def main() -> int:
+    if len(sys.argv) != 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    started = time.monotonic()
+    build_dir, scale_name = Path(sys.argv[1]), sys.argv[2]
+    haff = Path(os.environ.get("HAFF", build_dir / "bin" / "haff")).resolve()
+    if not haff.exists():
+        raise SystemExit(f"make figures: {haff} does not exist; build first (make build)")
+    protocol_path = Path(os.environ.get("PAPER_PROTOCOL", REPO / "paper" / "protocol.toml"))
+    protocol = proto.load(protocol_path)
+
+    R, only_r, threads = env_int("R"), env_list("ONLY_R"), env_int("THREADS")
+    free_env = os.environ.get("FREE", "").strip()
+    if free_env not in ("", "0", "1"):
+        raise SystemExit(f"make figures: FREE={free_env!r}: give 0 or 1")
+    free_cooling = None if free_env == "" else free_env == "1"
+    force = os.environ.get("FORCE", "") == "1"
+    scale = proto.scale_of(protocol, scale_name, realisations=R, threads=threads)
+
+    tag = scale_name + (f"-R{R}" if R else "")
+    out_root = Path(os.environ.get("PAPER_OUT", REPO / "out" / "paper"))
+    out_dir = (out_root / tag).resolve()
+    partial = bool(R or only_r)
+    fig_root = Path(os.environ.get("PAPER_FIGURES", REPO / "out" / "figures"))
+    fig_dir = (fig_root / tag if partial else fig_root).resolve()
+    if partial and only_r:
+        fig_dir = fig_dir.with_name(fig_dir.name + "-r" + "_".join(f"{r:.2f}" for r in only_r))
+    out_dir.mkdir(parents=True, exist_ok=True)
+    fig_dir.mkdir(parents=True, exist_ok=True)
+
+    plan = proto.runs(protocol, scale, out_dir, only_r=only_r, free_cooling=free_cooling)
+    runner.say(f"SCALE={scale_name}: N = {scale.N:,}, {scale.realisations} realisations, tau_max = {scale.tau_max:g}, "
+               f"r = {sorted({run.r for run in plan})}, {len(plan)} runs; results in {out_dir}, figures in {fig_dir}")
+
+    # 1. simulations (cached)
+    log: dict = {}
+    paths = {}
+    for k, run in enumerate(plan, 1):
+        runner.say(f"[{k}/{len(plan)}] {run.name}")
+        paths[run.name] = runner.ensure(run, haff, out_dir, force, log)
+    sim_done = time.monotonic()
+
+    # 2. results and the shared-state check
+    runner.say("reading results")
+    results = {name: analysis.load(p) for name, p in paths.items()}
+    shared = analysis.shared_state_check(results)
+    if not shared["ok"]:
+        bad = [n for n, v in shared["runs"].items() if not v["moments_at_tau0_identical"] or v["snapshot_identical"] is False]
+        raise SystemExit("make figures: the runs did not start production from identical equilibrated states "
+                         f"({', '.join(bad)} differ from {shared['reference']}); the protocol's shared state is broken")
+    runner.say(f"shared equilibrated states: identical across {len(results)} runs "
+               f"({shared['realisations']} realisations each, moments at tau = 0 and realisation 0's snapshot)")
+    heated = {run.r: results[run.name] for run in plan if run.kind == "heated"}
+    free = {run.r: results[run.name] for run in plan if run.kind == "free"}
+
+    # 3. theory
+    runner.say("theory curves (haff theory)")
+    theory = Theory(haff, out_dir / "theory")
+    th: dict = {}
+    th_free: dict = {}
+    for r, res in heated.items():
+        cfg = res.config
+        key = f"r{r:.2f}"
+        taus = res.temperature.tau
+        ws = res.cbar.waiting_time
+        vtaus = sorted({round(w + lag, 10) for w in ws for lag in res.cbar.lag if w + lag <= taus[-1]})
+        th[r] = {"steady": theory.steady(cfg, key), "ode": theory.ode(cfg, taus, key),
+                 "haff": theory.haff_law(cfg, taus, key),
+                 "vacf_hs": theory.vacf(cfg, ws, vtaus, key), "vacf_mx": theory.vacf(cfg, ws, vtaus, key, model="maxwell")}
+    for r, res in free.items():
+        cfg = res.config
+        key = f"free_r{r:.2f}"
+        ws = res.cbar.waiting_time
+        vtaus = sorted({round(w + lag, 10) for w in ws for lag in res.cbar.lag if w + lag <= res.temperature.tau[-1]})
+        th_free[r] = {"vacf_hs": theory.vacf(cfg, ws, vtaus, key, heated=False)}
+
+    # 4. numbers: plateaus, fits
+    windows = {k: tuple(v) for k, v in protocol.get("analysis", {}).get("fit_windows",
+                                                                        {"early": [0, 2], "later": [2, 6]}).items()}
+    plateau_from = float(protocol.get("analysis", {}).get("plateau_from", 0.5))
+    numbers = compute_numbers(heated, free, th, th_free, windows, plateau_from)
+
+    # 5. figures
+    runner.say(f"figures -> {fig_dir}")
+    meta = {"N": scale.N, "realisations": scale.realisations, "scale": tag}
+    made = []
+    made += figures.fig_temperature(heated, th, meta, fig_dir, loglog=False)
+    made += figures.fig_temperature(heated, th, meta, fig_dir, loglog=True)
+    rs = sorted(heated)
+    made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r <= 0.851], "fig3_cbar_tau", "tau")
+    made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r > 0.851], "fig4_cbar_tau", "tau")
+    made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r <= 0.851], "fig3_cbar_t", "t")
+    made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r > 0.851], "fig4_cbar_t", "t")
+    if free:
+        made += figures.fig_constant_r(heated, free, th, meta, fig_dir)
+    made += figures.fig_rates(numbers["rates"]["early"]["table"], meta, fig_dir, str(list(windows["early"])))
+    for p in made:
+        if p.suffix == ".png":
+            runner.say(f"  wrote {p.relative_to(fig_dir.parent) if fig_dir.parent in p.parents else p}")
+
+    # 6. report
+    timing = {"simulation_s": sim_done - started, "total_s": None}
+    runs_info = {}
+    for run in plan:
+        jf = out_dir / f"{run.name}.run.json"
+        res = results[run.name]
+        runs_info[run.name] = {
+            "status": log.get(run.name, {}).get("status"),
+            "dt": res.config.get("thermostat", {}).get("dt"),
+            "tau_max": res.config["production"]["tau_max"],
+            "summary": json.loads(jf.read_text()) if jf.exists() else None,
+            "stored_wall_time_s": res.provenance.get("wall_time_s"),
+            "git_commit": res.provenance.get("git_commit"),
+        }
+    timing["total_s"] = time.monotonic() - started
+    context = {"scale": tag, "scale_name": scale_name, "N": scale.N, "realisations": scale.realisations,
+               "tau_max": scale.tau_max, "tau_w": scale.tau_w, "threads": scale.threads, "runs": runs_info,
+               "shared": shared, "numbers": numbers, "timing": timing, "protocol_path": str(protocol_path),
+               "protocol": protocol, "config_example": next(iter(heated.values())).config, "partial": partial,
+               "figures": [p for p in made if p.suffix == ".png"], "fig_dir": str(fig_dir), "out_dir": str(out_dir),
+               "windows": {k: list(v) for k, v in windows.items()}}
+    (fig_dir / "summary.json").write_text(json.dumps(_jsonable(context), indent=1) + "\n")
+    report.write_html(context, fig_dir / "report.html")
+    runner.say(f"wrote {fig_dir / 'report.html'} and summary.json")
+    runner.say(f"done in {timing['total_s']:.0f} s (simulations {timing['simulation_s']:.0f} s)")
+    return 0
+
+
+def _jsonable(x):
+    if isinstance(x, dict):
+        return {(f"{k[0]}_r{k[1]:.2f}" if isinstance(k, tuple) else str(k)): _jsonable(v)
+                for k, v in x.items() if k not in ("protocol", "config_example")}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, Path):
+        return str(x)
+    if isinstance(x, (np.floating, np.integer)):
+        return x.item()
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
+def compute_numbers(heated, free, th, th_free, windows, plateau_from) -> dict:
+    out: dict = {"temperature": {}, "rates": {}}
+    for r, res in heated.items():
+        T0 = res.config["initial"]["T0"]
+        tau_max = res.temperature.tau[-1]
+        Tp, Tp_err = analysis.plateau(res.temperature, plateau_from * tau_max)
+        a2p, a2p_err = analysis.plateau(res.moments, plateau_from * tau_max, column=2)
+        ode = th[r]["ode"]
+        Ti = np.interp(res.temperature.tau, ode["tau"], ode["T"])
+        rel = res.temperature.value / Ti - 1
+        z = (res.temperature.value - Ti) / res.temperature.error
+        transient = res.temperature.tau < plateau_from * tau_max
+        k = int(np.nanargmax(np.abs(np.where(transient, rel, 0))))
+        st = th[r]["steady"]
+        out["temperature"][r] = {
+            "T_plateau": Tp, "T_plateau_err": Tp_err, "Ts": st["Ts"], "Ts_maxwellian": st["Ts_maxwellian"],
+            "plateau_rel": Tp / st["Ts"] - 1, "plateau_z": (Tp - st["Ts"]) / Tp_err if Tp_err else math.nan,
+            "a2_plateau": a2p, "a2_plateau_err": a2p_err, "a2_theory": st["a2"],
+            "transient_max_rel": float(rel[k]), "transient_max_rel_tau": float(res.temperature.tau[k]),
+            "transient_max_rel_z": float(z[k]), "T0": T0,
+        }
+    for wname, window in windows.items():
+        table: dict = {}
+        for kind, group, thg in (("heated", heated, th), ("free", free, th_free)):
+            for r, res in group.items():
+                rows = []
+                curves = {round(c["tau_w"], 9): c for c in thg[r]["vacf_hs"]["curves"]}
+                for i, w in enumerate(res.cbar.waiting_time):
+                    ft = analysis.fit_tau_clock(res, i, window)
+                    fT = analysis.fit_t_clock(res, i, window)
+                    c = curves[round(float(w), 9)]
+                    lag_c, t_c, C_c = np.array(c["lag"]), np.array(c["t"]) - c["t_w"], np.array(c["C_normalised"])
+                    rows.append({
+                        "tau_w": float(w), "tau": ft.rate, "tau_err": ft.error, "t": fT.rate, "t_err": fT.error,
+                        "theory_tau": analysis.fit_theory(lag_c, lag_c, C_c, window),
+                        "theory_t": analysis.fit_theory(lag_c, t_c, C_c, window),
+                        "gamma": thg[r]["vacf_hs"]["gamma"],
+                        "maxwell": th[r]["vacf_mx"]["gamma"] if r in th else math.nan,
+                    })
+                table[(kind, r)] = rows
+        out["rates"][wname] = {"window": list(window), "table": table}
+    return out
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,137 @@
+"""The paper's protocol (paper/protocol.toml) turned into one `haff run` configuration per run.
+
+A run is either the heated protocol at one restitution coefficient ("heated_r0.80") or its
+free-cooling companion from the same equilibrated states ("free_r0.80"). The configuration is
+plain TOML written by `toml_text`; haff checks it (`haff run CONFIG --check`).
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+
+@dataclass
+class Scale:
+    name: str
+    N: int
+    realisations: int
+    tau_max: float
+    threads: int
+    tau_w: list[float]
+
+
+@dataclass
+class Run:
+    name: str  # heated_r0.80, free_r0.80
+    kind: str  # "heated" or "free"
+    r: float
+    config: dict = field(repr=False)  # the haff run configuration, section -> key -> value
+
+
+def load(path: Path) -> dict:
+    with open(path, "rb") as f:
+        return tomllib.load(f)
+
+
+def steps_grid(steps: list[list[float]]) -> list[float]:
+    """Union of [start, stop, step] pieces, each stop included, rounded to 10 decimals."""
+    values: set[float] = set()
+    for start, stop, step in steps:
+        if step <= 0 or stop < start:
+            raise ValueError(f"bad grid piece {[start, stop, step]}: need start <= stop and step > 0")
+        n = int(round((stop - start) / step))
+        for k in range(n + 1):
+            values.add(round(start + k * step, 10))
+    return sorted(values)
+
+
+def scale_of(protocol: dict, name: str, realisations: int | None = None, threads: int | None = None) -> Scale:
+    scales = protocol.get("scales", {})
+    if name not in scales:
+        raise SystemExit(f"make figures: unknown SCALE={name!r}; paper/protocol.toml defines: {', '.join(scales)}")
+    s = scales[name]
+    tau_w = [float(x) for x in s.get("tau_w", protocol["protocol"]["tau_w"])]
+    tau_max = float(s["tau_max"])
+    late = [w for w in tau_w if w >= tau_max]
+    if late:
+        raise SystemExit(f"paper/protocol.toml: scales.{name}: waiting times {late} are not before tau_max = {tau_max}")
+    return Scale(name=name, N=int(s["N"]), realisations=int(realisations or s["realisations"]), tau_max=tau_max,
+                 threads=int(threads or s.get("threads", 2)), tau_w=tau_w)
+
+
+def lag_grid(protocol: dict) -> list[float]:
+    return steps_grid(protocol["protocol"]["lag"]["steps"])
+
+
+def log_grid(start: float, stop: float, per_decade: int) -> list[float]:
+    n = int(math.floor(per_decade * math.log10(stop / start) + 1e-9))
+    values = [start * 10 ** (k / per_decade) for k in range(n + 1)]
+    return [round(v, 10) for v in values] + ([stop] if values[-1] < stop * (1 - 1e-9) else [])
+
+
+def tau_grid(protocol: dict, tau_max: float, tau_w: list[float], lags: list[float]) -> list[float]:
+    """0, a log grid to tau_max, and every tau_w + lag up to tau_max (real time t at each point of C)."""
+    spec = protocol["protocol"]["tau_log"]
+    values = {0.0, *log_grid(float(spec["start"]), tau_max, int(spec["points_per_decade"]))}
+    values |= {round(w + lag, 10) for w in tau_w for lag in lags if w + lag <= tau_max}
+    return sorted(v for v in values if v <= tau_max)
+
+
+def runs(protocol: dict, scale: Scale, out_dir: Path, only_r: list[float] | None = None,
+         free_cooling: bool | None = None) -> list[Run]:
+    base = protocol["run"]
+    rs = [float(r) for r in protocol["protocol"]["r"]]
+    if only_r:
+        unknown = [r for r in only_r if not any(math.isclose(r, x) for x in rs)]
+        if unknown:
+            raise SystemExit(f"make figures: ONLY_R={unknown} is not among the protocol's r = {rs}")
+        rs = [r for r in rs if any(math.isclose(r, x) for x in only_r)]
+    lags = lag_grid(protocol)
+    with_free = protocol["protocol"].get("free_cooling", True) if free_cooling is None else free_cooling
+    out: list[Run] = []
+    for kind in ("heated", "free") if with_free else ("heated",):
+        for r in rs:
+            name = f"{kind}_r{r:.2f}"
+            c = {section: dict(values) for section, values in base.items()}
+            c["system"]["N"] = scale.N
+            c["production"]["r"] = r
+            if kind == "heated":
+                tau_max = scale.tau_max
+            else:
+                # Free cooling to the last waiting time plus the longest lag: beyond it T falls by
+                # further decades and nothing of the comparison needs it.
+                tau_max = min(scale.tau_max, max(scale.tau_w) + lags[-1])
+                c["thermostat"] = {"kind": "none"}
+            c["production"]["tau_max"] = tau_max
+            c["sampling"]["tau_w"] = scale.tau_w
+            c["sampling.tau"] = {"spacing": "list", "values": tau_grid(protocol, tau_max, scale.tau_w, lags)}
+            c["sampling.lag"] = {"spacing": "list", "values": [x for x in lags if x <= tau_max - min(scale.tau_w)]}
+            c["ensemble"] = {"realisations": scale.realisations, "first": 0, "threads": scale.threads}
+            c.setdefault("output", {})["path"] = str(out_dir / f"{name}.h5")
+            out.append(Run(name=name, kind=kind, r=r, config=c))
+    return out
+
+
+def _value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, (int,)):
+        return str(v)
+    if isinstance(v, float):
+        return repr(v)
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(v, list):
+        return "[" + ", ".join(_value(x) for x in v) + "]"
+    raise TypeError(f"cannot write {v!r} as TOML")
+
+
+def toml_text(config: dict, header: str = "") -> str:
+    lines = [f"# {line}" if line else "#" for line in header.splitlines()]
+    for section, values in config.items():
+        lines += ["", f"[{section}]"]
+        lines += [f"{key} = {_value(value)}" for key, value in values.items()]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,271 @@
+"""out/figures/report.html: the reproduction report, self-contained (figures embedded as base64 PNG,
+inline CSS, no scripts, no external resources), and the claims-and-verdicts logic it shares with
+summary.json.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parent.parent.parent
+
+CAPTIONS = {
+    "fig1_temperature_semilog": "Fig. 1. T(τ)/T(0) against τ, semi-log, for the four r (bands: ±1 standard error "
+    "over realisations). Thin solid lines: Haff's law T0 exp(−ε_τ τ/d), the free-cooling law the paper draws; "
+    "dashed: the heated temperature equation (Sonine a2 relaxing from the Maxwellian start), which the data follow.",
+    "fig2_temperature_loglog": "Fig. 2. The same on log-log axes: the plateaus, with the predicted steady "
+    "temperature Ts/T0 dotted. Lower panel: haff against the heated ODE, in per cent.",
+    "fig3_cbar_tau": "Fig. 3. C̄(τ_w, τ) for r = 0.80 and 0.85 against the lag τ − τ_w (log C̄, linear lag) "
+    "for each waiting time; black: hard-sphere kinetic theory exp(−γ(τ − τ_w)) with its Sonine factor; grey "
+    "dash-dot: the inelastic Maxwell model's rate (1 + r)/(2d) that the paper quotes. Curves stop where "
+    "they reach the noise.",
+    "fig4_cbar_tau": "Fig. 4. The same for r = 0.90 and 0.95.",
+    "fig3_cbar_t": "Fig. 3 in real time: C̄ against t − t_w (mean production time at each sample); dashed: "
+    "theory in real time from the heated ODE's τ(t). The waiting-time dependence here is the changing "
+    "collision rate.",
+    "fig4_cbar_t": "Fig. 4 in real time, r = 0.90 and 0.95.",
+    "figS1_heated_vs_free_cooling": "Supplementary Fig. S1. The paper's 'comparison with constant-r systems': "
+    "heated runs (solid with bands) against free cooling at the same r from the same equilibrated states "
+    "(dotted), for three waiting times; top: collision clock, bottom: real time.",
+    "figS2_decay_rates": "Supplementary Fig. S2. Fitted decay rates of C̄ in the early lag window: per "
+    "collision (left) and per unit time (right), heated (filled) and free cooling (open), with the "
+    "theory (lines; on the right the same fit applied to the theory curves). Errors: jackknife over "
+    "realisations.",
+}
+
+
+def fmt(x, digits=4):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "—"
+    if isinstance(x, (int, np.integer)):
+        return f"{x:,}"
+    if x != 0 and (abs(x) < 1e-3 or abs(x) >= 1e5):
+        return f"{x:.{digits - 1}e}"
+    return f"{x:.{digits}g}"
+
+
+def pm(v, e, digits=4):
+    if e is None or not math.isfinite(e):
+        return fmt(v, digits)
+    return f"{fmt(v, digits)} ± {fmt(e, 2)}"
+
+
+def table(headers, rows) -> str:
+    h = "".join(f"<th>{html.escape(str(x))}</th>" for x in headers)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in row) + "</tr>" for row in rows)
+    return f"<table><thead><tr>{h}</tr></thead><tbody>{body}</tbody></table>"
+
+
+def weighted_constancy(values, errors):
+    """chi^2 of values about their weighted mean, its degrees of freedom, and the spread max - min."""
+    v, e = np.array(values, float), np.array(errors, float)
+    ok = np.isfinite(v) & np.isfinite(e) & (e > 0)
+    v, e = v[ok], e[ok]
+    if len(v) < 2:
+        return math.nan, 0, math.nan
+    w = 1 / e**2
+    mean = np.sum(w * v) / np.sum(w)
+    return float(np.sum(((v - mean) / e) ** 2)), len(v) - 1, float(v.max() - v.min())
+
+
+def verdicts(numbers: dict) -> list[dict]:
+    """The paper's claims with what haff measures, in the tau and t clocks."""
+    early = numbers["rates"]["early"]["table"]
+    later = numbers["rates"].get("later", {}).get("table", {})
+    heated = {r: rows for (k, r), rows in early.items() if k == "heated"}
+    free = {r: rows for (k, r), rows in early.items() if k == "free"}
+    out = []
+
+    # 1. exponential early decay, at the hard-sphere rate
+    zs, rel, ratio_later = [], [], []
+    for r, rows in heated.items():
+        for x in rows:
+            if math.isfinite(x["tau_err"]) and x["tau_err"] > 0:
+                zs.append((x["tau"] - x["theory_tau"]) / x["tau_err"])
+            rel.append(x["tau"] / x["theory_tau"] - 1)
+        for x, y in zip(rows, later.get(("heated", r), [])):
+            ratio_later.append(y["tau"] / x["tau"])
+    mx = {r: rows[0]["maxwell"] for r, rows in heated.items()}
+    out.append({
+        "claim": "C̄ decays exponentially at early times",
+        "tau": (f"Yes, in the collision clock. Early-window rates (lag {numbers['rates']['early']['window']}) are "
+                f"{min(rel) * 100:+.1f}% to {max(rel) * 100:+.1f}% from the hard-sphere γ = (1 + r)/d × Sonine factor "
+                f"(max |z| = {max(abs(z) for z in zs):.1f} over {len(zs)} fits); the Maxwell-model rate the paper quotes, "
+                f"(1 + r)/(2d) ({', '.join(f'{v:.3f}' for v in mx.values())}), is half the measured rate. "
+                + (f"Later window / early window rate: {min(ratio_later):.3f}–{max(ratio_later):.3f} "
+                   "(1 = a pure exponential)." if ratio_later else "")) if zs else "no fits",
+        "t": "In real time the decay is exponential only where T is steady (τ_w in the plateau); from τ_w = 0 the "
+             "rate per unit time falls as T falls during the decay.",
+    })
+
+    # 2. aging: slower decay with increasing tau_w
+    tau_lines, t_lines = [], []
+    for r, rows in heated.items():
+        chi2, dof, spread = weighted_constancy([x["tau"] for x in rows], [x["tau_err"] for x in rows])
+        th_spread = max(x["theory_tau"] for x in rows) - min(x["theory_tau"] for x in rows)
+        tau_lines.append(f"r = {r:.2f}: spread {spread:.4f} (χ²/dof = {chi2:.1f}/{dof}; theory spread {th_spread:.1e})")
+        first, last = rows[0], rows[-1]
+        t_lines.append(f"r = {r:.2f}: rate/unit time {fmt(first['t'], 3)} at τ_w = {first['tau_w']:g} → "
+                       f"{fmt(last['t'], 3)} at τ_w = {last['tau_w']:g} (theory {fmt(first['theory_t'], 3)} → "
+                       f"{fmt(last['theory_t'], 3)})")
+    out.append({
+        "claim": "The decay becomes slower as τ_w increases (aging)",
+        "tau": "Not in the collision clock: the rates do not depend on τ_w beyond their errors where χ²/dof ≈ 1. "
+               + "; ".join(tau_lines) + ".",
+        "t": "Yes in real time, and as predicted by the falling collision rate alone (the kicks add no "
+             "correlation): " + "; ".join(t_lines) + ".",
+    })
+
+    # 3. dependence on r
+    if 0.8 in heated and 0.9 in heated:
+        a, b = heated[0.8], heated[0.9]
+        d_tau = [x["tau"] - y["tau"] for x, y in zip(a, b)]
+        e_tau = [math.hypot(x["tau_err"], y["tau_err"]) for x, y in zip(a, b)]
+        th_tau = a[0]["theory_tau"] - b[0]["theory_tau"]
+        ratios_t = [x["t"] / y["t"] for x, y in zip(a, b)]
+        th_ratios_t = [x["theory_t"] / y["theory_t"] for x, y in zip(a, b)]
+        out.append({
+            "claim": "Stronger dissipation (r = 0.80) decays slower than r = 0.90",
+            "tau": ("Yes, slightly, for the trivial reason that a collision transfers (1 + r)/2 of the elastic "
+                    f"momentum: γ(0.80) − γ(0.90) = {', '.join(pm(d, e, 3) for d, e in zip(d_tau, e_tau))} per τ_w "
+                    f"(theory {th_tau:.4f}); not a 'stronger memory' from velocity correlations."),
+            "t": ("Yes, more strongly after the transient, because the steady state of r = 0.80 is colder: "
+                  f"rate ratio (0.80/0.90) per τ_w {', '.join(f'{x:.3f}' for x in ratios_t)} "
+                  f"(theory {', '.join(f'{x:.3f}' for x in th_ratios_t)})."),
+        })
+
+    # 4. comparison with constant-r (free-cooling) systems
+    if free:
+        tau_d, t_r = [], []
+        for r in sorted(free):
+            if r not in heated:
+                continue
+            for x, y in zip(heated[r], free[r]):
+                if x["tau_w"] == 0:
+                    continue
+                tau_d.append((x["tau"] - y["tau"]) / math.hypot(x["tau_err"], y["tau_err"]))
+                t_r.append((r, x["tau_w"], x["t"] / y["t"], x["theory_t"] / y["theory_t"]))
+        out.append({
+            "claim": "The heated ('variable r') gas decays faster than constant-r systems",
+            "tau": ("No difference in the collision clock: heated − free-cooling rates at τ_w > 0 are "
+                    f"{min(tau_d):+.1f}σ to {max(tau_d):+.1f}σ. Both gases have the same constant r; nothing "
+                    "in the model changes r (errata E6)." if tau_d else "—"),
+            "t": ("Yes in real time — because the thermostat keeps the heated gas hotter, so it collides more "
+                  "often per unit time: heated/free rate per unit time "
+                  + ", ".join(f"{ratio:.3g} (r = {r:.2f}, τ_w = {w:g}; theory {thr:.3g})"
+                              for r, w, ratio, thr in t_r[:: max(1, len(t_r) // 8)]) + "." if t_r else "—"),
+        })
+    return out
+
+
+def errata_items() -> list[str]:
+    path = REPO / "paper" / "errata.md"
+    if not path.exists():
+        return []
+    return [m.group(1) for m in re.finditer(r"^## (E\d+b?\..*)$", path.read_text(), re.M)]
+
+
+def image(path: Path) -> str:
+    data = base64.b64encode(path.read_bytes()).decode()
+    cap = CAPTIONS.get(path.stem, path.stem)
+    return (f'<figure><img alt="{html.escape(path.stem)}" src="data:image/png;base64,{data}">'
+            f"<figcaption><b>{html.escape(path.stem)}</b> ({html.escape(path.stem)}.png / .pdf). "
+            f"{html.escape(cap)}</figcaption></figure>")
+
+
+def write_html(ctx: dict, path: Path) -> None:
+    n = ctx["numbers"]
+    parts = [f"<h1>Reproduction of Shah, Kumari &amp; Ahmad with haff — {html.escape(ctx['scale'])} scale</h1>"]
+    if ctx["partial"]:
+        parts.append("<p class=warn>A partial run (reduced realisations or a subset of r): numbers are for "
+                     "checking the pipeline and measuring speed, not the paper's statistics.</p>")
+    cfg = ctx["config_example"]
+    th = cfg.get("thermostat", {})
+    parts.append("<h2>Protocol</h2>")
+    rows = [
+        ("dimension d", cfg["system"]["d"]), ("N", f"{ctx['N']:,}"), ("number density n", cfg["system"]["n"]),
+        ("σ, m", f"{cfg['system']['sigma']}, {cfg['system']['mass']}"), ("seed", cfg["system"]["seed"]),
+        ("initial state", f"{cfg['initial']['placement']} positions, {cfg['initial']['velocity']} velocities, "
+                          f"zero momentum, T0 = {cfg['initial']['T0']}"),
+        ("equilibration", f"elastic, unheated, to τ = {cfg['equilibration']['tau']}; the same states for every r"),
+        ("production", f"constant r ∈ {{{', '.join(f'{r:.2f}' for r in ctx['protocol']['protocol']['r'])}}} to "
+                       f"τ = {ctx['tau_max']:g}"),
+        ("thermostat", f"{th.get('kind')}, A = {th.get('A')}, noise {th.get('noise')} (variance 1/12), "
+                       "dt = thermostat default (0.1 mean free times at Ts)"),
+        ("waiting times τ_w", ", ".join(f"{w:g}" for w in ctx["tau_w"])),
+        ("realisations", f"{ctx['realisations']} ({ctx['threads']} at a time)"),
+        ("fit windows (lag)", ", ".join(f"{k} {v}" for k, v in ctx["windows"].items())),
+    ]
+    parts.append(table(["parameter", "value"], rows))
+    parts.append("<p>Every parameter and the reason for it: <code>paper/protocol.toml</code>; the resolved "
+                 "configuration of each run is stored in its HDF5 file (<code>parameters/config_toml</code>).</p>")
+
+    parts.append("<h2>Runs</h2>")
+    rr = []
+    for name, info in ctx["runs"].items():
+        s = info["summary"] or {}
+        rr.append((name, info["status"], fmt(info["dt"]) if info["dt"] else "—", f"{info['tau_max']:g}",
+                   fmt(s.get("collisions")), fmt(s.get("wall_s"), 3), fmt(s.get("collisions_per_s"), 3),
+                   fmt(s.get("peak_rss_bytes", 0) / 2**20, 3) if s else "—", info.get("git_commit")))
+    parts.append(table(["run", "this time", "dt", "τ_max", "collisions", "wall s", "collisions/s", "peak MiB",
+                        "commit"], rr))
+    t = ctx["timing"]
+    parts.append(f"<p>This invocation: {t['total_s']:.0f} s in all, {t['simulation_s']:.0f} s of it in "
+                 "simulations (0 when every run was cached; the table's wall times are those of the runs that "
+                 "produced the cached files).</p>")
+    sh = ctx["shared"]
+    parts.append(f"<p><b>Shared equilibrated states:</b> {'identical' if sh['ok'] else 'NOT identical'} — "
+                 f"every realisation's ⟨c²⟩, ⟨c⁴⟩ and a2 at production τ = 0 and realisation 0's positions "
+                 f"and velocities agree bit for bit across {len(sh['runs']) + 1} runs (a2 at τ = 0: "
+                 f"{', '.join(f'{x:+.4f}' for x in sh['a2_at_tau0'][:8])}{' ...' if len(sh['a2_at_tau0']) > 8 else ''}).</p>")
+
+    parts.append("<h2>Claims of the paper and what haff finds</h2>")
+    parts.append(table(["claim", "collision clock τ", "real time t"],
+                       [(v["claim"], v["tau"], v["t"]) for v in verdicts(n)]))
+
+    parts.append("<h2>Temperature</h2>")
+    tr = []
+    for r, x in sorted(n["temperature"].items()):
+        tr.append((f"{r:.2f}", pm(x["T_plateau"], x["T_plateau_err"], 5), fmt(x["Ts"], 5),
+                   f"{x['plateau_rel'] * 100:+.2f}% ({x['plateau_z']:+.1f}σ)",
+                   pm(x["a2_plateau"], x["a2_plateau_err"], 3), fmt(x["a2_theory"], 3),
+                   f"{x['transient_max_rel'] * 100:+.2f}% at τ = {x['transient_max_rel_tau']:.3g} "
+                   f"({x['transient_max_rel_z']:+.1f}σ)"))
+    parts.append(table(["r", "T plateau (haff)", "Ts theory", "haff/theory − 1", "a2 plateau (haff)",
+                        "a2 theory", "largest deviation from the ODE before the plateau"], tr))
+
+    for wname, block in n["rates"].items():
+        parts.append(f"<h2>Decay rates of C̄, {wname} window (lag {block['window']})</h2>")
+        rows = []
+        for (kind, r), lst in sorted(block["table"].items(), key=lambda kv: (kv[0][0] != "heated", kv[0][1])):
+            for x in lst:
+                z = (x["tau"] - x["theory_tau"]) / x["tau_err"] if x["tau_err"] and math.isfinite(x["tau_err"]) else math.nan
+                rows.append((kind, f"{r:.2f}", f"{x['tau_w']:g}", pm(x["tau"], x["tau_err"]), fmt(x["theory_tau"]),
+                             f"{z:+.1f}" if math.isfinite(z) else "—", fmt(x["maxwell"]),
+                             pm(x["t"], x["t_err"], 3), fmt(x["theory_t"], 3)))
+        parts.append(table(["run", "r", "τ_w", "rate per collision (haff)", "hard-sphere theory", "z",
+                            "Maxwell model", "rate per unit time (haff)", "theory"], rows))
+
+    parts.append("<h2>Figures</h2>")
+    parts += [image(Path(p)) for p in ctx["figures"]]
+
+    items = errata_items()
+    if items:
+        parts.append("<h2>Errata of the paper</h2><p>In full, with derivations and sources: "
+                     "<code>paper/errata.md</code>.</p><ul>"
+                     + "".join(f"<li>{html.escape(x)}</li>" for x in items) + "</ul>")
+    parts.append("<p class=small>Generated by <code>make figures</code> (paper/make_figures.sh, "
+                 "paper/scripts/). Results cached in <code>" + html.escape(ctx["out_dir"]) + "</code>.</p>")
+    css = ("body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;line-height:1.4}"
+           "table{border-collapse:collapse;margin:1em 0;font-size:90%}td,th{border:1px solid #bbb;padding:3px 6px;"
+           "vertical-align:top}th{background:#eee}img{max-width:100%}figure{margin:1.5em 0}"
+           "figcaption{font-size:90%}.warn{background:#fee;padding:.5em}.small{font-size:80%;color:#555}")
+    doc = ("<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>haff: paper reproduction</title>"
+           f"<style>{css}</style></head><body>" + "\n".join(parts) + "</body></html>\n")
+    path.write_text(doc)

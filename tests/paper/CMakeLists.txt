@@ -1,0 +1,8 @@
+# The paper's figure pipeline (`make figures`, paper/make_figures.sh) end to end at SCALE=test
+# (N = 500, 2 realisations, tau to 50; about 15 s): figures and report produced, cache honoured,
+# a changed protocol refused.
+add_test(NAME app.paper_figures_pipeline
+         COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py
+                 ${CMAKE_SOURCE_DIR}/paper/make_figures.sh $<TARGET_FILE:haff>
+                 ${CMAKE_CURRENT_BINARY_DIR}/paper_figures)
+set_tests_properties(app.paper_figures_pipeline PROPERTIES LABELS app TIMEOUT 120 PROCESSORS 2)

@@ -1,0 +1,81 @@
+"""Smoke test of the figure pipeline (`make figures`) at SCALE=test: the figures and the report are
+produced and non-empty; a second invocation re-plots from the cache without simulating; a changed
+protocol is refused instead of silently mixing results.
+
+Usage: check_figures.py MAKE_FIGURES_SH HAFF WORK_DIR
+"""
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+FIGURES = ["fig1_temperature_semilog", "fig2_temperature_loglog", "fig3_cbar_tau", "fig4_cbar_tau", "fig3_cbar_t",
+           "fig4_cbar_t", "figS1_heated_vs_free_cooling", "figS2_decay_rates"]
+
+
+def run(script, haff, work, extra_env=None):
+    env = dict(os.environ, HAFF=str(haff), PAPER_OUT=str(work / "out"), PAPER_FIGURES=str(work / "figures"))
+    for k in ("R", "ONLY_R", "FREE", "THREADS", "FORCE", "PAPER_PROTOCOL"):
+        env.pop(k, None)
+    env.update(extra_env or {})
+    return subprocess.run([str(script), str(haff.parent.parent), "test"], env=env, capture_output=True, text=True)
+
+
+def fail(msg, p=None):
+    print(f"FAIL: {msg}")
+    if p is not None:
+        print("--- stderr (tail) ---\n" + "\n".join(p.stderr.splitlines()[-30:]))
+    sys.exit(1)
+
+
+def main():
+    script, haff, work = Path(sys.argv[1]), Path(sys.argv[2]), Path(sys.argv[3])
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+
+    p = run(script, haff, work)
+    if p.returncode != 0:
+        fail(f"make_figures.sh exited with {p.returncode}", p)
+    figs = work / "figures"
+    for name in FIGURES:
+        for ext, magic in (("png", b"\x89PNG"), ("pdf", b"%PDF")):
+            f = figs / f"{name}.{ext}"
+            if not f.exists() or f.stat().st_size < 2000 or not f.read_bytes().startswith(magic):
+                fail(f"{f} is missing, too small or not a {ext.upper()}", p)
+    html = (figs / "report.html").read_text()
+    if html.count('src="data:image/png;base64,') != len(FIGURES):
+        fail("report.html does not embed every figure")
+    if "http://" in html or "https://" in html or "<script" in html:
+        fail("report.html refers to external resources or has scripts")
+    summary = json.loads((figs / "summary.json").read_text())
+    if not summary["shared"]["ok"] or len(summary["shared"]["runs"]) != 7:
+        fail("the eight runs do not share their equilibrated states")
+    if "running" not in p.stderr:
+        fail("the first invocation did not report its runs", p)
+
+    # Re-plotting never re-simulates.
+    q = run(script, haff, work)
+    if q.returncode != 0:
+        fail(f"second make_figures.sh exited with {q.returncode}", q)
+    if q.stderr.count(": cached (") != 8 or "running (" in q.stderr:
+        fail("the second invocation did not take all eight runs from the cache", q)
+
+    # A changed protocol is refused with a message naming the key.
+    proto = tomllib.loads((script.parent / "protocol.toml").read_text())
+    text = (script.parent / "protocol.toml").read_text().replace("seed = 2024", "seed = 7")
+    if text == (script.parent / "protocol.toml").read_text() or proto["run"]["system"]["seed"] != 2024:
+        fail("the test expects system.seed = 2024 in paper/protocol.toml")
+    changed = work / "protocol_changed.toml"
+    changed.write_text(text)
+    m = run(script, haff, work, {"PAPER_PROTOCOL": str(changed)})
+    if m.returncode == 0 or "system.seed: wanted 7, stored 2024" not in m.stderr:
+        fail("a cached result from another configuration was not refused with a clear message", m)
+    print("figure pipeline OK:", ", ".join(FIGURES), "+ report.html")
+
+
+if __name__ == "__main__":
+    main()
