@@ -2,8 +2,11 @@
 
 Usage: /usr/bin/python3 paper/scripts/make_figures.py BUILD_DIR SCALE
 Environment (all optional; `make figures VAR=value` passes them through):
-  R=k            realisations instead of the scale's number (results go to out/paper/<scale>-R<k>/)
-  ONLY_R=a,b     only these restitution coefficients (e.g. ONLY_R=0.80)
+  R=a,b          only these restitution coefficients (e.g. R=0.9; default: all four)
+  REALISATIONS=k realisations instead of the scale's number
+  TAU_MAX=x      stop production at tau = x instead of the scale's tau_max (a speed test)
+  A partial run (any of these three) caches in out/paper/<scale>-R<k>-tau<x>/ and draws into
+  out/figures/<scale>-R<k>-tau<x>-r<a>/, never mixing with the full scale's results.
   FREE=0|1       skip (0) or run (1) the free-cooling companions (default: paper/protocol.toml)
   THREADS=k      realisations run at once (default: the scale's, 2)
   FORCE=1        re-run a run whose cached output or checkpoint has another configuration
@@ -40,6 +43,19 @@ def env_list(name: str) -> list[float] | None:
     return [float(x) for x in v.replace(" ", ",").split(",") if x] if v else None
 
 
+def env_float(name: str) -> float | None:
+    v = os.environ.get(name, "").strip()
+    if not v:
+        return None
+    try:
+        x = float(v)
+    except ValueError:
+        raise SystemExit(f"make figures: {name}={v!r} is not a number")
+    if not x > 0:
+        raise SystemExit(f"make figures: {name}={v} must be positive")
+    return x
+
+
 def env_int(name: str) -> int | None:
     v = os.environ.get(name, "").strip()
     if not v:
@@ -65,18 +81,22 @@ def main() -> int:
     protocol_path = Path(os.environ.get("PAPER_PROTOCOL", REPO / "paper" / "protocol.toml"))
     protocol = proto.load(protocol_path)
 
-    R, only_r, threads = env_int("R"), env_list("ONLY_R"), env_int("THREADS")
+    for old, new in (("ONLY_R", "R"),):
+        if os.environ.get(old):
+            raise SystemExit(f"make figures: {old} is not an option; use {new}")
+    R, only_r, threads = env_int("REALISATIONS"), env_list("R"), env_int("THREADS")
+    tau_max = env_float("TAU_MAX")
     free_env = os.environ.get("FREE", "").strip()
     if free_env not in ("", "0", "1"):
         raise SystemExit(f"make figures: FREE={free_env!r}: give 0 or 1")
     free_cooling = None if free_env == "" else free_env == "1"
     force = os.environ.get("FORCE", "") == "1"
-    scale = proto.scale_of(protocol, scale_name, realisations=R, threads=threads)
+    scale = proto.scale_of(protocol, scale_name, realisations=R, threads=threads, tau_max=tau_max)
 
-    tag = scale_name + (f"-R{R}" if R else "")
+    tag = scale_name + (f"-R{R}" if R else "") + (f"-tau{tau_max:g}" if tau_max else "")
     out_root = Path(os.environ.get("PAPER_OUT", REPO / "out" / "paper"))
     out_dir = (out_root / tag).resolve()
-    partial = bool(R or only_r)
+    partial = bool(R or only_r or tau_max)
     fig_root = Path(os.environ.get("PAPER_FIGURES", REPO / "out" / "figures"))
     fig_dir = (fig_root / tag if partial else fig_root).resolve()
     if partial and only_r:
@@ -175,6 +195,7 @@ def main() -> int:
                "protocol": protocol, "config_example": next(iter(heated.values())).config, "partial": partial,
                "figures": [p for p in made if p.suffix == ".png"], "fig_dir": str(fig_dir), "out_dir": str(out_dir),
                "windows": {k: list(v) for k, v in windows.items()}}
+    context["verdicts"] = report.verdicts(numbers)
     (fig_dir / "summary.json").write_text(json.dumps(_jsonable(context), indent=1) + "\n")
     report.write_html(context, fig_dir / "report.html")
     runner.say(f"wrote {fig_dir / 'report.html'} and summary.json")

@@ -48,13 +48,16 @@ def steps_grid(steps: list[list[float]]) -> list[float]:
     return sorted(values)
 
 
-def scale_of(protocol: dict, name: str, realisations: int | None = None, threads: int | None = None) -> Scale:
+def scale_of(protocol: dict, name: str, realisations: int | None = None, threads: int | None = None,
+             tau_max: float | None = None) -> Scale:
     scales = protocol.get("scales", {})
     if name not in scales:
         raise SystemExit(f"make figures: unknown SCALE={name!r}; paper/protocol.toml defines: {', '.join(scales)}")
     s = scales[name]
     tau_w = [float(x) for x in s.get("tau_w", protocol["protocol"]["tau_w"])]
-    tau_max = float(s["tau_max"])
+    tau_max = float(tau_max or s["tau_max"])
+    # A shortened run (TAU_MAX) keeps the waiting times it can still reach.
+    tau_w = [w for w in tau_w if w < tau_max] if tau_max < float(s["tau_max"]) else tau_w
     late = [w for w in tau_w if w >= tau_max]
     if late:
         raise SystemExit(f"paper/protocol.toml: scales.{name}: waiting times {late} are not before tau_max = {tau_max}")
@@ -87,7 +90,7 @@ def runs(protocol: dict, scale: Scale, out_dir: Path, only_r: list[float] | None
     if only_r:
         unknown = [r for r in only_r if not any(math.isclose(r, x) for x in rs)]
         if unknown:
-            raise SystemExit(f"make figures: ONLY_R={unknown} is not among the protocol's r = {rs}")
+            raise SystemExit(f"make figures: R={unknown} is not among the protocol's r = {rs}")
         rs = [r for r in rs if any(math.isclose(r, x) for x in only_r)]
     lags = lag_grid(protocol)
     with_free = protocol["protocol"].get("free_cooling", True) if free_cooling is None else free_cooling

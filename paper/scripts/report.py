@@ -56,9 +56,14 @@ def pm(v, e, digits=4):
     return f"{fmt(v, digits)} ± {fmt(e, 2)}"
 
 
+def _cell(c) -> str:
+    """Escaped cell text; <b>...</b> (used by the verdicts) survives."""
+    return html.escape(str(c)).replace("&lt;b&gt;", "<b>").replace("&lt;/b&gt;", "</b>")
+
+
 def table(headers, rows) -> str:
     h = "".join(f"<th>{html.escape(str(x))}</th>" for x in headers)
-    body = "".join("<tr>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in row) + "</tr>" for row in rows)
+    body = "".join("<tr>" + "".join(f"<td>{_cell(c)}</td>" for c in row) + "</tr>" for row in rows)
     return f"<table><thead><tr>{h}</tr></thead><tbody>{body}</tbody></table>"
 
 
@@ -74,73 +79,150 @@ def weighted_constancy(values, errors):
     return float(np.sum(((v - mean) / e) ** 2)), len(v) - 1, float(v.max() - v.min())
 
 
+def _ratio(a, ea, b, eb):
+    """a/b with its error from independent errors (conservative for positively correlated a, b)."""
+    q = a / b
+    return q, abs(q) * math.hypot(ea / a, eb / b)
+
+
+def _significant(z: float, threshold: float = 3.0) -> bool:
+    return math.isfinite(z) and abs(z) >= threshold
+
+
+# A deviation counts as found when it is at least 3 standard errors (jackknife over realisations);
+# a set of rates counts as constant when chi^2 about their weighted mean has p > 0.01.
+Z_FOUND = 3.0
+P_CONSTANT = 0.01
+# The hard-sphere gamma is a first-Sonine result (docs/theory.md, section 6): already for elastic
+# spheres the higher Chapman-Cowling approximations change the self-diffusion coefficient by a few
+# per cent, and a fit over a lag window sees the curvature the first approximation leaves out. A
+# rate within this fraction of it agrees with kinetic theory even when its statistical error is
+# smaller.
+MODEL_ERROR = 0.03
+
+
+def _count_text(flags: list[bool], word: str) -> str:
+    return word if all(flags) else ("no" if not any(flags) else f"{word} in {sum(flags)} of {len(flags)}")
+
+
 def verdicts(numbers: dict) -> list[dict]:
-    """The paper's claims with what haff measures, in the tau and t clocks."""
+    """The paper's claims with what haff measures, in the tau and t clocks.
+
+    Every "yes"/"no" below is decided from the measured numbers by the thresholds above, never
+    written in advance: a smaller or a different run can come out differently."""
+    from scipy.stats import chi2 as chi2_dist
+
     early = numbers["rates"]["early"]["table"]
     later = numbers["rates"].get("later", {}).get("table", {})
     heated = {r: rows for (k, r), rows in early.items() if k == "heated"}
     free = {r: rows for (k, r), rows in early.items() if k == "free"}
     out = []
 
-    # 1. exponential early decay, at the hard-sphere rate
-    zs, rel, ratio_later = [], [], []
+    # 1. exponential early decay at the hard-sphere rate; slower than exponential later?
+    zs, rel = [], []
+    lat_tau, lat_t = [], []  # (r, tau_w, ratio, err, theory ratio)
     for r, rows in heated.items():
         for x in rows:
             if math.isfinite(x["tau_err"]) and x["tau_err"] > 0:
                 zs.append((x["tau"] - x["theory_tau"]) / x["tau_err"])
             rel.append(x["tau"] / x["theory_tau"] - 1)
         for x, y in zip(rows, later.get(("heated", r), [])):
-            ratio_later.append(y["tau"] / x["tau"])
+            q, e = _ratio(y["tau"], y["tau_err"], x["tau"], x["tau_err"])
+            lat_tau.append((r, x["tau_w"], q, e, y["theory_tau"] / x["theory_tau"]))
+            q, e = _ratio(y["t"], y["t_err"], x["t"], x["t_err"])
+            lat_t.append((r, x["tau_w"], q, e, y["theory_t"] / x["theory_t"]))
     mx = {r: rows[0]["maxwell"] for r, rows in heated.items()}
-    out.append({
-        "claim": "C̄ decays exponentially at early times",
-        "tau": (f"Yes, in the collision clock. Early-window rates (lag {numbers['rates']['early']['window']}) are "
-                f"{min(rel) * 100:+.1f}% to {max(rel) * 100:+.1f}% from the hard-sphere γ = (1 + r)/d × Sonine factor "
-                f"(max |z| = {max(abs(z) for z in zs):.1f} over {len(zs)} fits); the Maxwell-model rate the paper quotes, "
-                f"(1 + r)/(2d) ({', '.join(f'{v:.3f}' for v in mx.values())}), is half the measured rate. "
-                + (f"Later window / early window rate: {min(ratio_later):.3f}–{max(ratio_later):.3f} "
-                   "(1 = a pure exponential)." if ratio_later else "")) if zs else "no fits",
-        "t": "In real time the decay is exponential only where T is steady (τ_w in the plateau); from τ_w = 0 the "
-             "rate per unit time falls as T falls during the decay.",
-    })
+    measured = [x["tau"] for rows in heated.values() for x in rows]
+    if zs:
+        zmax = max(abs(z) for z in zs)
+        slow_later = [v for v in lat_tau if math.isfinite(v[3]) and (v[2] - 1) / v[3] <= -Z_FOUND]
+        fast_later = [v for v in lat_tau if math.isfinite(v[3]) and (v[2] - 1) / v[3] >= Z_FOUND]
+        tau_text = (f"Early-window rates (lag {numbers['rates']['early']['window']}) are "
+                    f"{min(rel) * 100:+.1f}% to {max(rel) * 100:+.1f}% from the hard-sphere γ = (1 + r)/d × Sonine "
+                    f"factor (max |z| = {zmax:.1f} over {len(zs)} fits"
+                    + ("; consistent" if zmax < Z_FOUND else "; significant deviations") + "). "
+                    f"The Maxwell-model rate the paper quotes, (1 + r)/(2d) = "
+                    f"{', '.join(f'{v:.3f}' for v in mx.values())}, is {min(measured) / max(mx.values()):.2f}–"
+                    f"{max(measured) / min(mx.values()):.2f} times too small. ")
+        if lat_tau:
+            qs = [v[2] for v in lat_tau]
+            tau_text += (f"Later-window / early-window rate: {min(qs):.3f}–{max(qs):.3f} (theory "
+                         f"{min(v[4] for v in lat_tau):.3f}–{max(v[4] for v in lat_tau):.3f}; 1 = one exponential); "
+                         + (f"significantly slower later (≥ {Z_FOUND:g}σ) in {len(slow_later)} of {len(lat_tau)} "
+                            "curves" if slow_later else f"no curve significantly slower later (all < {Z_FOUND:g}σ)")
+                         + (f", significantly faster in {len(fast_later)}" if fast_later else "") + ".")
+        off = [x for x in rel if abs(x) > MODEL_ERROR]
+        if slow_later:
+            verdict = "early exponential, slower later"
+        elif zmax < Z_FOUND or not off:
+            verdict = ("yes, exponential at the hard-sphere rate" + ("" if zmax < Z_FOUND else
+                       f" within the first-Sonine model error (±{MODEL_ERROR * 100:g}%)")
+                       + ", and no slower decay later")
+        else:
+            verdict = f"exponential, but {len(off)} rates more than {MODEL_ERROR * 100:g}% off the theory rate"
+        tau_text = f"<b>{verdict}</b> — " + tau_text
+    else:
+        tau_text = "no fits"
+    t_text = "—"
+    if lat_t:
+        w0 = [v for v in lat_t if v[1] == 0]
+        wl = [v for v in lat_t if v[1] == max(x[1] for x in lat_t)]
+        t_text = ("From τ_w = 0 the decay in t is not one exponential: later/early rate per unit time "
+                  f"{', '.join(f'{v[2]:.2f}' for v in w0)} (r = {', '.join(f'{v[0]:.2f}' for v in w0)}; "
+                  f"theory {', '.join(f'{v[4]:.2f}' for v in w0)}), because the collision rate falls with T "
+                  f"during the decay; at τ_w = {wl[0][1]:g} (steady state) {', '.join(f'{v[2]:.2f}' for v in wl)} "
+                  f"(theory {', '.join(f'{v[4]:.2f}' for v in wl)}).")
+    out.append({"claim": "C̄ decays exponentially at early times, slower than exponentially later", "tau": tau_text,
+                "t": t_text})
 
     # 2. aging: slower decay with increasing tau_w
-    tau_lines, t_lines = [], []
+    tau_lines, t_lines, aging_tau = [], [], []
     for r, rows in heated.items():
         chi2, dof, spread = weighted_constancy([x["tau"] for x in rows], [x["tau_err"] for x in rows])
+        p = float(chi2_dist.sf(chi2, dof)) if dof > 0 and math.isfinite(chi2) else math.nan
+        aging_tau.append(math.isfinite(p) and p < P_CONSTANT)
         th_spread = max(x["theory_tau"] for x in rows) - min(x["theory_tau"] for x in rows)
-        tau_lines.append(f"r = {r:.2f}: spread {spread:.4f} (χ²/dof = {chi2:.1f}/{dof}; theory spread {th_spread:.1e})")
+        tau_lines.append(f"r = {r:.2f}: spread {spread:.4f}, χ²/dof = {chi2:.1f}/{dof} (p = {p:.2g}; theory "
+                         f"spread {th_spread:.1e})")
         first, last = rows[0], rows[-1]
-        t_lines.append(f"r = {r:.2f}: rate/unit time {fmt(first['t'], 3)} at τ_w = {first['tau_w']:g} → "
-                       f"{fmt(last['t'], 3)} at τ_w = {last['tau_w']:g} (theory {fmt(first['theory_t'], 3)} → "
-                       f"{fmt(last['theory_t'], 3)})")
+        t_lines.append(f"r = {r:.2f}: {fmt(first['t'], 3)} at τ_w = {first['tau_w']:g} → {fmt(last['t'], 3)} at "
+                       f"τ_w = {last['tau_w']:g} (theory {fmt(first['theory_t'], 3)} → {fmt(last['theory_t'], 3)})")
+    slower_t = [rows[-1]["t"] < rows[0]["t"] - Z_FOUND * math.hypot(rows[-1]["t_err"], rows[0]["t_err"])
+                for rows in heated.values()]
     out.append({
         "claim": "The decay becomes slower as τ_w increases (aging)",
-        "tau": "Not in the collision clock: the rates do not depend on τ_w beyond their errors where χ²/dof ≈ 1. "
-               + "; ".join(tau_lines) + ".",
-        "t": "Yes in real time, and as predicted by the falling collision rate alone (the kicks add no "
-             "correlation): " + "; ".join(t_lines) + ".",
+        "tau": (("<b>no</b> — the early rates do not depend on τ_w (χ² constancy test, p > "
+                 f"{P_CONSTANT:g}, for every r)" if not any(aging_tau) else
+                 f"<b>yes for {sum(aging_tau)} of {len(aging_tau)} r</b> — the rates vary with τ_w beyond their "
+                 f"errors (p < {P_CONSTANT:g})") + ": " + "; ".join(tau_lines) + "."),
+        "t": (("<b>yes</b>" if all(slower_t) else f"<b>for {sum(slower_t)} of {len(slower_t)} r</b>")
+              + " — rate per unit time " + "; ".join(t_lines) + ". The theory lines contain no velocity "
+              "correlations, only the collision rate falling with T from τ_w = 0 to the plateau; the change "
+              "stops once τ_w is in the steady state."),
     })
 
-    # 3. dependence on r
+    # 3. dependence on r: the paper says r = 0.80 decays slower than r = 0.90
     if 0.8 in heated and 0.9 in heated:
         a, b = heated[0.8], heated[0.9]
-        d_tau = [x["tau"] - y["tau"] for x, y in zip(a, b)]
-        e_tau = [math.hypot(x["tau_err"], y["tau_err"]) for x, y in zip(a, b)]
+        d_tau = [(x["tau"] - y["tau"], math.hypot(x["tau_err"], y["tau_err"])) for x, y in zip(a, b)]
         th_tau = a[0]["theory_tau"] - b[0]["theory_tau"]
         ratios_t = [x["t"] / y["t"] for x, y in zip(a, b)]
         th_ratios_t = [x["theory_t"] / y["theory_t"] for x, y in zip(a, b)]
+        slower_tau = sum(d + Z_FOUND * e <= 0 for d, e in d_tau)
         out.append({
-            "claim": "Stronger dissipation (r = 0.80) decays slower than r = 0.90",
-            "tau": ("Yes, slightly, for the trivial reason that a collision transfers (1 + r)/2 of the elastic "
-                    f"momentum: γ(0.80) − γ(0.90) = {', '.join(pm(d, e, 3) for d, e in zip(d_tau, e_tau))} per τ_w "
-                    f"(theory {th_tau:.4f}); not a 'stronger memory' from velocity correlations."),
-            "t": ("Yes, more strongly after the transient, because the steady state of r = 0.80 is colder: "
-                  f"rate ratio (0.80/0.90) per τ_w {', '.join(f'{x:.3f}' for x in ratios_t)} "
-                  f"(theory {', '.join(f'{x:.3f}' for x in th_ratios_t)})."),
+            "claim": "Stronger dissipation (r = 0.80) decays slower than weaker (r = 0.90): 'stronger memory'",
+            "tau": (f"<b>{'yes' if slower_tau == len(d_tau) else f'in {slower_tau} of {len(d_tau)} τ_w'}</b>, "
+                    "by the amount kinetic theory gives for uncorrelated velocities (a collision transfers "
+                    f"(1 + r)/2 of the elastic momentum): γ(0.80) − γ(0.90) = "
+                    f"{', '.join(pm(d, e, 3) for d, e in d_tau)} per τ_w (theory {th_tau:.4f}). No 'memory' "
+                    "beyond molecular chaos is needed."),
+            "t": (f"<b>{'yes' if all(x < 1 for x in ratios_t) else 'not at every τ_w'}</b> — rate per unit time "
+                  f"ratio (0.80/0.90) per τ_w {', '.join(f'{x:.3f}' for x in ratios_t)} (theory "
+                  f"{', '.join(f'{x:.3f}' for x in th_ratios_t)}): stronger, because the r = 0.80 gas is colder "
+                  "and collides less often."),
         })
 
-    # 4. comparison with constant-r (free-cooling) systems
+    # 4. comparison with constant-r (free-cooling) systems: "the heated gas decays faster"
     if free:
         tau_d, t_r = [], []
         for r in sorted(free):
@@ -150,16 +232,24 @@ def verdicts(numbers: dict) -> list[dict]:
                 if x["tau_w"] == 0:
                     continue
                 tau_d.append((x["tau"] - y["tau"]) / math.hypot(x["tau_err"], y["tau_err"]))
-                t_r.append((r, x["tau_w"], x["t"] / y["t"], x["theory_t"] / y["theory_t"]))
+                q, e = _ratio(x["t"], x["t_err"], y["t"], y["t_err"])
+                t_r.append((r, x["tau_w"], q, x["theory_t"] / y["theory_t"], (q - 1) / e if e > 0 else math.nan))
+        faster_tau = [z for z in tau_d if z >= Z_FOUND]
+        slower_tau_f = [z for z in tau_d if z <= -Z_FOUND]
         out.append({
             "claim": "The heated ('variable r') gas decays faster than constant-r systems",
-            "tau": ("No difference in the collision clock: heated − free-cooling rates at τ_w > 0 are "
-                    f"{min(tau_d):+.1f}σ to {max(tau_d):+.1f}σ. Both gases have the same constant r; nothing "
-                    "in the model changes r (errata E6)." if tau_d else "—"),
-            "t": ("Yes in real time — because the thermostat keeps the heated gas hotter, so it collides more "
-                  "often per unit time: heated/free rate per unit time "
-                  + ", ".join(f"{ratio:.3g} (r = {r:.2f}, τ_w = {w:g}; theory {thr:.3g})"
-                              for r, w, ratio, thr in t_r[:: max(1, len(t_r) // 8)]) + "." if t_r else "—"),
+            "tau": ((f"<b>{'no' if not faster_tau else f'yes in {len(faster_tau)} of {len(tau_d)}'}</b> — heated "
+                     f"− free-cooling rates at τ_w > 0 differ by {min(tau_d):+.1f}σ to {max(tau_d):+.1f}σ"
+                     + (f" (free cooling faster in {len(slower_tau_f)})" if slower_tau_f else "")
+                     + ". Both gases have the same constant r; nothing in the model changes r (errata E6).")
+                    if tau_d else "—"),
+            "t": ((f"<b>{_count_text([x[4] >= Z_FOUND for x in t_r], 'yes')}</b> (heated faster by ≥ {Z_FOUND:g}σ; "
+                   f"equal within {Z_FOUND:g}σ: "
+                   + (", ".join(f"r = {x[0]:.2f} at τ_w = {x[1]:g}" for x in t_r if abs(x[4]) < Z_FOUND) or "none")
+                   + ") — the thermostat keeps the heated gas hotter, so it collides more often per unit time: "
+                   "heated/free rate per unit time "
+                   + ", ".join(f"{ratio:.3g} (r = {r:.2f}, τ_w = {w:g}; theory {thr:.3g})"
+                               for r, w, ratio, thr, _ in t_r) + ".") if t_r else "—"),
         })
     return out
 
@@ -227,7 +317,7 @@ def write_html(ctx: dict, path: Path) -> None:
 
     parts.append("<h2>Claims of the paper and what haff finds</h2>")
     parts.append(table(["claim", "collision clock τ", "real time t"],
-                       [(v["claim"], v["tau"], v["t"]) for v in verdicts(n)]))
+                       [(v["claim"], v["tau"], v["t"]) for v in ctx["verdicts"]]))
 
     parts.append("<h2>Temperature</h2>")
     tr = []

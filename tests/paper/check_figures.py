@@ -19,7 +19,7 @@ FIGURES = ["fig1_temperature_semilog", "fig2_temperature_loglog", "fig3_cbar_tau
 
 def run(script, haff, work, extra_env=None):
     env = dict(os.environ, HAFF=str(haff), PAPER_OUT=str(work / "out"), PAPER_FIGURES=str(work / "figures"))
-    for k in ("R", "ONLY_R", "FREE", "THREADS", "FORCE", "PAPER_PROTOCOL"):
+    for k in ("R", "REALISATIONS", "TAU_MAX", "FREE", "THREADS", "FORCE", "PAPER_PROTOCOL"):
         env.pop(k, None)
     env.update(extra_env or {})
     return subprocess.run([str(script), str(haff.parent.parent), "test"], env=env, capture_output=True, text=True)
