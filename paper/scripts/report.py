@@ -140,7 +140,10 @@ def verdicts(numbers: dict) -> list[dict]:
         tau_text = (f"Early-window rates (lag {numbers['rates']['early']['window']}) are "
                     f"{min(rel) * 100:+.1f}% to {max(rel) * 100:+.1f}% from the hard-sphere γ = (1 + r)/d × Sonine "
                     f"factor (max |z| = {zmax:.1f} over {len(zs)} fits"
-                    + ("; consistent" if zmax < Z_FOUND else "; significant deviations") + "). "
+                    + ("; consistent with the statistical errors" if zmax < Z_FOUND else
+                       "; beyond the statistical errors" + (f", within the ±{MODEL_ERROR * 100:g}% model error"
+                                                           if max(abs(x) for x in rel) <= MODEL_ERROR else ""))
+                    + "). "
                     f"The Maxwell-model rate the paper quotes, (1 + r)/(2d) = "
                     f"{', '.join(f'{v:.3f}' for v in mx.values())}, is {min(measured) / max(mx.values()):.2f}–"
                     f"{max(measured) / min(mx.values()):.2f} times too small. ")
@@ -181,9 +184,7 @@ def verdicts(numbers: dict) -> list[dict]:
         chi2, dof, spread = weighted_constancy([x["tau"] for x in rows], [x["tau_err"] for x in rows])
         p = float(chi2_dist.sf(chi2, dof)) if dof > 0 and math.isfinite(chi2) else math.nan
         aging_tau.append(math.isfinite(p) and p < P_CONSTANT)
-        th_spread = max(x["theory_tau"] for x in rows) - min(x["theory_tau"] for x in rows)
-        tau_lines.append(f"r = {r:.2f}: spread {spread:.4f}, χ²/dof = {chi2:.1f}/{dof} (p = {p:.2g}; theory "
-                         f"spread {th_spread:.1e})")
+        tau_lines.append(f"r = {r:.2f}: spread {spread:.4f}, χ²/dof = {chi2:.1f}/{dof} (p = {p:.2g})")
         first, last = rows[0], rows[-1]
         t_lines.append(f"r = {r:.2f}: {fmt(first['t'], 3)} at τ_w = {first['tau_w']:g} → {fmt(last['t'], 3)} at "
                        f"τ_w = {last['tau_w']:g} (theory {fmt(first['theory_t'], 3)} → {fmt(last['theory_t'], 3)})")
@@ -191,8 +192,8 @@ def verdicts(numbers: dict) -> list[dict]:
                 for rows in heated.values()]
     out.append({
         "claim": "The decay becomes slower as τ_w increases (aging)",
-        "tau": (("<b>no</b> — the early rates do not depend on τ_w (χ² constancy test, p > "
-                 f"{P_CONSTANT:g}, for every r)" if not any(aging_tau) else
+        "tau": (("<b>no</b> — the early rates do not depend on τ_w (χ² test of one constant rate, p > "
+                 f"{P_CONSTANT:g} for every r; theory: no τ_w dependence at all)" if not any(aging_tau) else
                  f"<b>yes for {sum(aging_tau)} of {len(aging_tau)} r</b> — the rates vary with τ_w beyond their "
                  f"errors (p < {P_CONSTANT:g})") + ": " + "; ".join(tau_lines) + "."),
         "t": (("<b>yes</b>" if all(slower_t) else f"<b>for {sum(slower_t)} of {len(slower_t)} r</b>")
