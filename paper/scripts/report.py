@@ -170,10 +170,13 @@ def verdicts(numbers: dict) -> list[dict]:
     if lat_t:
         w0 = [v for v in lat_t if v[1] == 0]
         wl = [v for v in lat_t if v[1] == max(x[1] for x in lat_t)]
-        t_text = ("From τ_w = 0 the decay in t is not one exponential: later/early rate per unit time "
+        bent = [f"{v[0]:.2f}" for v in w0 if math.isfinite(v[3]) and (1 - v[2]) / v[3] >= Z_FOUND]
+        t_text = ((f"<b>not one exponential from τ_w = 0</b> for r = {', '.join(bent)} (later/early rate ≥ {Z_FOUND:g}σ "
+                   "below 1)" if bent else f"<b>no significant bending</b> from τ_w = 0 (all < {Z_FOUND:g}σ)")
+                  + ": later/early rate per unit time "
                   f"{', '.join(f'{v[2]:.2f}' for v in w0)} (r = {', '.join(f'{v[0]:.2f}' for v in w0)}; "
-                  f"theory {', '.join(f'{v[4]:.2f}' for v in w0)}), because the collision rate falls with T "
-                  f"during the decay; at τ_w = {wl[0][1]:g} (steady state) {', '.join(f'{v[2]:.2f}' for v in wl)} "
+                  f"theory {', '.join(f'{v[4]:.2f}' for v in w0)}; the collision rate falls with T "
+                  f"during the decay); at τ_w = {wl[0][1]:g} (steady state) {', '.join(f'{v[2]:.2f}' for v in wl)} "
                   f"(theory {', '.join(f'{v[4]:.2f}' for v in wl)}).")
     out.append({"claim": "C̄ decays exponentially at early times, slower than exponentially later", "tau": tau_text,
                 "t": t_text})
