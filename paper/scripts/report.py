@@ -176,7 +176,7 @@ def verdicts(numbers: dict) -> list[dict]:
                   + ": later/early rate per unit time "
                   f"{', '.join(f'{v[2]:.2f}' for v in w0)} (r = {', '.join(f'{v[0]:.2f}' for v in w0)}; "
                   f"theory {', '.join(f'{v[4]:.2f}' for v in w0)}; the collision rate falls with T "
-                  f"during the decay); at τ_w = {wl[0][1]:g} (steady state) {', '.join(f'{v[2]:.2f}' for v in wl)} "
+                  f"during the decay); at the last waiting time τ_w = {wl[0][1]:g} {', '.join(f'{v[2]:.2f}' for v in wl)} "
                   f"(theory {', '.join(f'{v[4]:.2f}' for v in wl)}).")
     out.append({"claim": "C̄ decays exponentially at early times, slower than exponentially later", "tau": tau_text,
                 "t": t_text})
@@ -278,7 +278,9 @@ def write_html(ctx: dict, path: Path) -> None:
     parts = [f"<h1>Reproduction of Shah, Kumari &amp; Ahmad with haff — {html.escape(ctx['scale'])} scale</h1>"]
     if ctx["partial"]:
         parts.append("<p class=warn>A partial run (reduced realisations or a subset of r): numbers are for "
-                     "checking the pipeline and measuring speed, not the paper's statistics.</p>")
+                     "checking the pipeline and measuring speed, not the paper's statistics; with fewer than about five "
+                     "realisations the jackknife errors, and the verdicts built on them, are not reliable, and a "
+                     "shortened τ_max may end before the plateau.</p>")
     cfg = ctx["config_example"]
     th = cfg.get("thermostat", {})
     parts.append("<h2>Protocol</h2>")
