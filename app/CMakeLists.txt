@@ -1,6 +1,7 @@
 # The one command-line tool, `haff`, with subcommands run, theory, validate, bench, merge, info.
 add_executable(haff
   main.cpp
+  commands/bench_dsmc.cpp
   commands/info.cpp
   commands/merge.cpp
   commands/run.cpp

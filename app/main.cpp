@@ -18,7 +18,16 @@ int main(int argc, char** argv) {
   haff::app::register_info(app);
   haff::app::register_run(app);
   haff::app::register_theory(app);
-  haff::app::register_pending(app, {"validate", "bench"});
+  haff::app::register_pending(app, {"validate"});
+  // `haff bench`: the DSMC benchmark hangs below whichever `bench` subcommand exists; until the
+  // engine's benchmarks register theirs, a plain parent is made here.
+  CLI::App* bench = nullptr;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App* s) { return s->get_name() == "bench"; })) bench = sub;
+  if (bench == nullptr) {
+    bench = app.add_subcommand("bench", "End-to-end throughput benchmarks");
+    bench->require_subcommand(1);
+  }
+  haff::app::register_bench_dsmc(*bench);
   haff::app::register_merge(app);
 
   try {

@@ -19,6 +19,7 @@ enum class StreamPurpose : std::uint32_t {
   lattice = 3,
   thermostat_kick = 4,
   thermostat_poisson = 5,
+  dsmc_collisions = 6,  // md/dsmc/: candidate pairs, acceptance, time steps, scattering
 };
 
 // 53-bit uniform on [0, 1) from 64 random bits.

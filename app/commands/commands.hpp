@@ -12,6 +12,8 @@ void register_run(CLI::App& app);
 void register_merge(CLI::App& app);
 // `haff theory` and its subcommands (app/commands/theory*.cpp).
 void register_theory(CLI::App& app);
+// `haff bench dsmc` (app/commands/bench_dsmc.cpp), added to the given `bench` subcommand.
+void register_bench_dsmc(CLI::App& bench);
 // Subcommands whose implementation is not part of this build yet: they say so and exit 2.
 // Registered by name so that main.cpp keeps the canonical order of `haff --help`.
 void register_pending(CLI::App& app, std::initializer_list<std::string_view> names);

@@ -1,0 +1,391 @@
+#pragma once
+// Direct simulation Monte Carlo (Bird's method) of the homogeneous Boltzmann-Enskog equation:
+// N particles, no positions, pairs collide at random at the rates of md/dsmc/kernels.hpp.
+//
+// Algorithm (docs/dsmc.md has the derivation and why it is exact):
+//  - Majorant frequency scheme [M. S. Ivanov & S. V. Rogasinsky, Sov. J. Numer. Anal. Math.
+//    Modelling 3, 453 (1988); the no-time-counter scheme of G. A. Bird, Molecular Gas Dynamics and
+//    the Direct Simulation of Gas Flows, OUP 1994, sec. 11.1, with exact Poisson times]: candidate
+//    pairs arrive as a Poisson process whose rate bounds the total collision rate, and a candidate
+//    collides with probability (its rate) / (its bound) (thinning). The accepted collisions are then
+//    exactly the jump process of the N-particle Kac master equation, whose one-particle marginal
+//    obeys the Boltzmann equation as N -> infinity (molecular chaos).
+//  - Hard spheres: w_ij ∝ |g_ij| <= |v_i| + |v_j|, bounded in two parts split at a speed s_c
+//    (md/dsmc/majorant.hpp); the bound u_max on the largest speed is raised whenever a collision or
+//    kick creates a faster particle and recomputed exactly when the gas has cooled by 10% since the
+//    last refresh or after Parameters::refresh_tau collisions per particle. The Maxwell kernel
+//    needs no bound: every candidate collides.
+//  - Time: the candidate times are t_base + E/R with E = -ln(u_1 u_2 ... u_k) for the k-th
+//    candidate since t_base, so a candidate costs one multiplication; a logarithm is taken only
+//    when a time is needed (a sample, a stop, a tracked position) or when R changes. A candidate
+//    lies beyond the next time mark t_m exactly when the running product falls below
+//    exp(-R (t_m - t_base)).
+//  - Thermostats act at their own times (global kicks at t = k dt, per-particle Poisson kicks)
+//    through the engine's interface (md/thermostats/none.hpp); with no geometry a kick needs no
+//    re-prediction, only a new speed bound.
+//  - Observers (md/observers/observer.hpp) are sampled at their tau and t points with the engine's
+//    semantics, through a View<D> over a copy of the state in the engine's layout
+//    (md/dsmc/view_buffer.hpp). tau = 2 (collisions) / N.
+//
+// Template parameters: the dimension, the kernel (HardSphereKernel<D>, MaxwellKernel<D>) and the
+// thermostat; the collision loop has no virtual calls. md/dsmc/simulation.cpp instantiates the
+// standard combinations with NoThermostat (md/dsmc/instances.hpp).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "md/box.hpp"
+#include "md/counters.hpp"
+#include "md/dsmc/kernels.hpp"
+#include "md/dsmc/majorant.hpp"
+#include "md/dsmc/parameters.hpp"
+#include "md/dsmc/random_stream.hpp"
+#include "md/dsmc/view_buffer.hpp"
+#include "md/observers/observer.hpp"
+#include "md/state_arrays.hpp"
+#include "md/stop.hpp"
+#include "md/thermostats/none.hpp"
+#include "md/vec.hpp"
+#include "md/view.hpp"
+
+namespace haff::md::dsmc {
+
+struct RunResult {
+  StopReason reason;
+};
+
+// Book-keeping of the collision scheme beyond md::Counters (never reset by reset_clock()).
+struct SchemeStats {
+  std::uint64_t candidates = 0;       // candidate pairs tested
+  std::uint64_t rate_changes = 0;     // candidate rate changed by a faster particle or more fast ones
+  std::uint64_t bound_refreshes = 0;  // exact recomputations of the hard-sphere majorant
+};
+
+// One particle: its velocity and, for the hard-sphere majorant, its index in the list of fast
+// particles (-1: not fast). 32 bytes, aligned, so that a candidate reads one cache line per
+// particle.
+template <int D>
+struct alignas(32) ParticleRecord {
+  Vec<D> v{};
+  std::int32_t fast = -1;
+};
+
+template <int D, class Kernel, class Thermostat = NoThermostat<D>>
+class Simulation {
+ public:
+  static constexpr int dimension = D;
+  using kernel_type = Kernel;
+  using thermostat_type = Thermostat;
+
+  // `velocities` in identity order (e.g. md::draw_velocities, which sets the momentum to zero).
+  Simulation(const std::vector<Vec<D>>& velocities, const Parameters& parameters, Thermostat thermostat = {})
+      : p_(parameters), rng_(parameters.seed, parameters.realisation), thermo_(std::move(thermostat)) {
+    p_.validate(Kernel::kind == KernelKind::maxwell);
+    n_ = velocities.size();
+    if (n_ < 2) throw std::invalid_argument(fmt::format("system.N must be at least 2, got {}", n_));
+    if (n_ >= (std::size_t{1} << 31)) throw std::invalid_argument("system.N must be below 2^31");
+    q_.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (double c : velocities[i])
+        if (!std::isfinite(c)) throw std::invalid_argument("initial state: a velocity is not finite");
+      q_[i].v = velocities[i];
+    }
+    setup();
+    fill_pairs();
+    energy_ = kinetic_energy();
+    refresh_bound();
+    set_rate();
+  }
+
+  // Restores a simulation saved by save_state() (same kernel and thermostat types); it continues
+  // bit for bit. The thermostat object's state is overwritten by the saved one.
+  explicit Simulation(const StateArrays& s, Thermostat thermostat = {}) : thermo_(std::move(thermostat)) {
+    load_state(s);
+  }
+
+  // --- running -----------------------------------------------------------------------------------
+  RunResult run(const StopCondition& stop);
+
+  // Restarts the production clock: t, tau and the counters from 0 (the pending candidate and the
+  // thermostat's schedule shift with the clock).
+  void reset_clock();
+  // Thermostat actions from the current time on (the first global action at now + dt).
+  void start_thermostat();
+  void stop_thermostat();
+  // The restitution may change between runs (elastic equilibration, then production).
+  void set_restitution(double r) {
+    Parameters q = p_;
+    q.restitution = r;
+    q.validate(Kernel::kind == KernelKind::maxwell);
+    p_ = q;
+  }
+
+  void add_observer(Observer<D>& o) {
+    observers_.push_back(&o);
+    if (o.wants_collisions()) collision_observers_.push_back(&o);
+  }
+  void clear_observers() {
+    observers_.clear();
+    collision_observers_.clear();
+  }
+
+  // --- inspection ----------------------------------------------------------------------------------
+  // View of the current state (time(): the last collision or mark reached).
+  [[nodiscard]] View<D> view() { return view_at(now_); }
+  [[nodiscard]] std::size_t size() const { return n_; }
+  [[nodiscard]] double time() const { return now_; }
+  [[nodiscard]] double tau() const { return 2.0 * static_cast<double>(ctr_.collisions) / static_cast<double>(n_); }
+  [[nodiscard]] const Counters& counters() const { return ctr_; }
+  [[nodiscard]] const SchemeStats& scheme_stats() const { return stats_; }
+  [[nodiscard]] const Vec<D>& velocity(std::size_t i) const { return q_[i].v; }
+  // Velocities in identity order (a copy).
+  [[nodiscard]] std::vector<Vec<D>> velocities() const {
+    std::vector<Vec<D>> out(n_);
+    for (std::size_t i = 0; i < n_; ++i) out[i] = q_[i].v;
+    return out;
+  }
+  [[nodiscard]] const Parameters& parameters() const { return p_; }
+  [[nodiscard]] const Thermostat& thermostat() const { return thermo_; }
+  [[nodiscard]] const Box<D>& box() const { return box_; }
+  // Candidate rate R of the majorant scheme (candidates per unit time).
+  [[nodiscard]] double candidate_rate() const { return rate_; }
+  // The hard-sphere majorant (speed bound, split speed, fast particles).
+  [[nodiscard]] const SpeedSplitMajorant& majorant() const { return majorant_; }
+
+  // --- checkpoints ---------------------------------------------------------------------------------
+  [[nodiscard]] StateArrays save_state() const;
+
+ private:
+  // ------------------------------------------------------------------------------------------------
+  void setup() {
+    threshold_n_ = RandomStream::rejection_threshold(static_cast<std::uint32_t>(n_));
+    threshold_n1_ = RandomStream::rejection_threshold(static_cast<std::uint32_t>(n_ - 1));
+    pairs_head_ = 0;
+    if constexpr (Kernel::rate_depends_on_g)
+      rate_constant_ = p_.chi * p_.number_density * total_cross_section<D>(p_.sigma);  // K = chi n sigma_T
+    else
+      rate_constant_ = 0.5 * static_cast<double>(n_) * p_.maxwell_frequency;  // N(N-1)/2 pairs x omega/(N-1)
+    box_ = cubic_box_for_density<D>(n_, p_.number_density);
+    if (p_.track_positions) {
+      x_.assign(n_, Vec<D>{});
+      tx_.assign(n_, now_);
+    }
+    refresh_interval_ = std::max<std::uint64_t>(
+        1, static_cast<std::uint64_t>(std::ceil(p_.refresh_tau * static_cast<double>(n_) / 2.0)));
+  }
+
+  [[nodiscard]] double kinetic_energy() const {
+    double s = 0.0;
+    for (const auto& r : q_) s += norm2<D>(r.v);
+    return 0.5 * p_.mass * s;
+  }
+  [[nodiscard]] double temperature_estimate() const {
+    return 2.0 * energy_ / (static_cast<double>(D) * static_cast<double>(n_) * p_.mass);
+  }
+
+  [[nodiscard]] View<D> view_at(double t) {
+    return view_buffer_.fill([this](std::size_t i) -> const Vec<D>& { return q_[i].v; },
+                             p_.track_positions ? x_.data() : nullptr, p_.track_positions ? tx_.data() : nullptr, n_,
+                             box_, p_.sigma, p_.mass, t, ctr_);
+  }
+
+  // --- candidate pairs -----------------------------------------------------------------------------
+  // A uniformly random pair i != j.
+  [[gnu::always_inline]] std::pair<std::uint32_t, std::uint32_t> draw_pair() {
+    const auto n = static_cast<std::uint32_t>(n_);
+    const std::uint32_t i = rng_.below(n, threshold_n_);
+    std::uint32_t j = rng_.below(n - 1, threshold_n1_);
+    j += j >= i ? 1u : 0u;
+    return {i, j};
+  }
+  // Uniform pairs are drawn `lookahead` candidates before they are tested and their records
+  // prefetched: the pair does not depend on the state, and a candidate costs a few nanoseconds
+  // against ~100 ns of memory latency once the N records outgrow the L2 cache.
+  void fill_pairs() {
+    for (auto& pq : pairs_) pq = draw_pair();
+    pairs_head_ = 0;
+  }
+  [[gnu::always_inline]] std::pair<std::uint32_t, std::uint32_t> next_pair() {
+    const auto pq = pairs_[pairs_head_];
+    const auto fresh = draw_pair();
+    pairs_[pairs_head_] = fresh;
+    pairs_head_ = (pairs_head_ + 1) % lookahead;
+    __builtin_prefetch(&q_[fresh.first], 1);
+    __builtin_prefetch(&q_[fresh.second], 1);
+    return pq;
+  }
+
+  // --- the candidate clock ------------------------------------------------------------------------
+  // Time of the pending candidate.
+  [[nodiscard]] double candidate_time() const { return t_base_ - std::log(product_) / rate_; }
+  // Restarts the product at the pending candidate's time (exact: what follows any time of a
+  // Poisson process is a fresh Poisson process).
+  void fold() {
+    t_base_ = candidate_time();
+    product_ = 1.0;
+    set_threshold();
+  }
+  void set_threshold() { threshold_ = time_mark_ < never ? std::exp(-rate_ * (time_mark_ - t_base_)) : 0.0; }
+  // The candidate rate for the current majorant. The pending candidate stays valid only while the
+  // rate is unchanged, so a change restarts the process (restart_clock_at) at the current time.
+  void set_rate() {
+    if constexpr (Kernel::rate_depends_on_g) {
+      const double ra = majorant_.rate_a(rate_constant_, n_);
+      const double rb = majorant_.rate_b(rate_constant_);
+      rate_ = ra + rb;
+      share_a_ = rate_ > 0.0 ? ra / rate_ : 1.0;
+      four_s2_ = 4.0 * majorant_.split_speed2();
+      two_s_ = 2.0 * majorant_.split_speed();
+      excess_bound_ = majorant_.excess_bound();
+      slots_ = majorant_.slots();
+      threshold_slots_ = RandomStream::rejection_threshold(slots_);
+    } else {
+      rate_ = rate_constant_;
+    }
+    if (!(rate_ > 0.0)) rate_ = std::numeric_limits<double>::min();  // all particles at rest: no collision
+    set_threshold();
+  }
+  void restart_clock_at(double t) {
+    t_base_ = t;
+    product_ = 1.0;
+    set_rate();
+  }
+  // Exact speed bound, new split speed and fast list (hard spheres).
+  void refresh_bound() {
+    if constexpr (Kernel::rate_depends_on_g) {
+      majorant_.template refresh<D>(q_, temperature_estimate());
+      energy_ = kinetic_energy();
+      refresh_energy_ = energy_ / refresh_cooling;
+      next_refresh_ = total_collisions_ + refresh_interval_;
+      ++stats_.bound_refreshes;
+    }
+  }
+  // Due when the gas has cooled by 10% since the last refresh (the bound is then ~5% loose) or
+  // after refresh_interval_ collisions.
+  [[nodiscard]] bool refresh_due() const { return total_collisions_ >= next_refresh_ || energy_ < refresh_energy_; }
+
+  // Draws candidates until one lies before the next time mark, handling the marks passed on the
+  // way. Returns true when the run must stop (reason set). A candidate found beyond a mark at
+  // which the run stops stays pending (pending_beyond_mark_) and is tested when the run goes on,
+  // so that stopping never changes the trajectory.
+  bool next_candidate(StopReason& reason) {
+    for (;;) {
+      if (!pending_beyond_mark_) product_ *= rng_.uniform_open();
+      if (product_ >= threshold_) {
+        pending_beyond_mark_ = false;
+        // Keep the product away from underflow: fold every ~350 candidates.
+        if (product_ < fold_limit) fold();
+        return false;
+      }
+      // The candidate lies beyond the mark: the marks come first.
+      pending_beyond_mark_ = true;
+      bool restarted = false;
+      do {
+        if (on_time_mark(reason, restarted)) {
+          if (restarted) pending_beyond_mark_ = false;  // the rate changed: the candidate is void
+          return true;
+        }
+      } while (product_ < threshold_);
+      if (restarted) pending_beyond_mark_ = false;  // draw afresh at the new rate
+    }
+  }
+
+  void collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2);
+  bool on_collision_mark(StopReason& reason);
+  bool on_time_mark(StopReason& reason, bool& restarted);
+  void global_action(double t);
+  void particle_kicks_until(double t, bool& rate_changed);
+  void sync_position(std::uint32_t i, double t) {
+    for (int k = 0; k < D; ++k) x_[i][k] += q_[i].v[k] * (t - tx_[i]);
+    tx_[i] = t;
+  }
+  void rebuild_heap();
+
+  [[nodiscard]] std::uint64_t collisions_for_tau(double tau) const {
+    if (!(tau < never)) return std::numeric_limits<std::uint64_t>::max();
+    if (!(tau > 0.0)) return 0;
+    return static_cast<std::uint64_t>(std::ceil(tau * static_cast<double>(n_) / 2.0));
+  }
+  void refresh_marks() {
+    time_mark_ = stop_.time;
+    collision_mark_ = std::min(stop_.collisions, collisions_for_tau(stop_.tau));
+    if constexpr (Thermostat::has_global_actions) time_mark_ = std::min(time_mark_, thermo_.next_global_time());
+    if constexpr (Thermostat::has_particle_events)
+      if (!heap_.empty()) time_mark_ = std::min(time_mark_, heap_.front().first);
+    for (const auto* o : observers_) {
+      time_mark_ = std::min(time_mark_, o->next_time());
+      collision_mark_ = std::min(collision_mark_, collisions_for_tau(o->next_tau()));
+    }
+    set_threshold();
+  }
+  static void check_sample_advanced(double before, double after) {
+    if (!(after > before)) throw std::logic_error("observer did not advance its sample schedule after sample()");
+  }
+
+  void load_state(const StateArrays& s);
+
+  static constexpr double never = std::numeric_limits<double>::infinity();
+  static constexpr double fold_limit = 0x1.0p-500;
+  static constexpr double refresh_cooling = 1.1;
+  static constexpr std::size_t lookahead = 16;
+
+  Parameters p_;
+  std::size_t n_ = 0;
+  std::vector<ParticleRecord<D>> q_;
+  std::vector<Vec<D>> x_;  // free-flight positions at local times tx_ (track_positions only)
+  std::vector<double> tx_;
+  RandomStream rng_;
+  Thermostat thermo_;
+  Box<D> box_{};
+  ViewBuffer<D> view_buffer_;
+  std::uint32_t threshold_n_ = 0, threshold_n1_ = 0;
+  std::array<std::pair<std::uint32_t, std::uint32_t>, lookahead> pairs_{};
+  std::size_t pairs_head_ = 0;
+
+  // Candidate clock: the pending candidate is at t_base_ - ln(product_) / rate_.
+  double rate_constant_ = 0.0;  // hard spheres: K = chi n sigma_T; Maxwell: the candidate rate N omega / 2
+  double rate_ = 0.0;
+  double t_base_ = 0.0;
+  double product_ = 1.0;
+  double threshold_ = 0.0;  // exp(-rate_ (time_mark_ - t_base_))
+  double now_ = 0.0;
+  bool pending_beyond_mark_ = false;  // product_ holds a drawn candidate not yet tested
+
+  // Hard spheres: the two-part majorant and the constants of its acceptance tests.
+  SpeedSplitMajorant majorant_;
+  double share_a_ = 1.0;       // fraction of candidates from part A
+  double four_s2_ = 0.0;       // (2 s_c)^2
+  double two_s_ = 0.0;         // 2 s_c
+  double excess_bound_ = 0.0;  // 2 (u_max - s_c)
+  std::uint32_t slots_ = 1, threshold_slots_ = 0;
+  double energy_ = 0.0;                 // kinetic energy, followed through collisions and kicks
+  double refresh_energy_ = 0.0;         // energy at the last refresh / refresh_cooling
+  std::uint64_t total_collisions_ = 0;  // never reset: schedules the refreshes
+  std::uint64_t refresh_interval_ = 1;
+  std::uint64_t next_refresh_ = 1;
+
+  Counters ctr_;
+  SchemeStats stats_;
+
+  // Per-particle thermostat events: a binary min-heap of (time, particle), one entry per particle.
+  std::vector<std::pair<double, std::uint32_t>> heap_;
+
+  std::vector<Observer<D>*> observers_;
+  std::vector<Observer<D>*> collision_observers_;
+  StopCondition stop_{};
+  double time_mark_ = never;
+  std::uint64_t collision_mark_ = std::numeric_limits<std::uint64_t>::max();
+};
+
+}  // namespace haff::md::dsmc
+
+#include "md/dsmc/simulation_impl.hpp"

@@ -1,0 +1,388 @@
+#pragma once
+// Out-of-line members of dsmc::Simulation (md/dsmc/simulation.hpp): the run loop, collisions,
+// marks, thermostat actions, clock reset and checkpoint state. Included by simulation.hpp.
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numeric>
+#include <tuple>
+
+namespace haff::md::dsmc {
+
+template <int D, class Kernel, class Thermostat>
+RunResult Simulation<D, Kernel, Thermostat>::run(const StopCondition& stop) {
+  stop_ = stop;
+  refresh_marks();
+  StopReason reason{};
+  if (ctr_.collisions >= collision_mark_ && on_collision_mark(reason)) return {reason};
+  if (time_mark_ <= now_) {
+    bool restarted = false;
+    if (on_time_mark(reason, restarted)) return {reason};
+  }
+  if (ctr_.events >= stop_.events) return {StopReason::events};
+  for (;;) {
+    if (next_candidate(reason)) return {reason};
+    ++ctr_.events;
+    ++stats_.candidates;
+    std::uint32_t i = 0, j = 0;
+    Vec<D> g;
+    double g2 = 0.0;
+    bool accept = true;
+    if constexpr (Kernel::rate_depends_on_g) {
+      // Part A or B of the majorant (md/dsmc/majorant.hpp), then thinning. One uniform picks the
+      // part and, rescaled to [0, 1), is the acceptance uniform of that part (composition method;
+      // the rescaled uniform keeps a resolution of 2^-32 / share, below 3e-9 for either part).
+      const double U = rng_.uniform();
+      if (U < share_a_) {
+        const double u = U / share_a_;
+        std::tie(i, j) = next_pair();
+        for (int k = 0; k < D; ++k) g[k] = q_[i].v[k] - q_[j].v[k];
+        g2 = norm2<D>(g);
+        // Accept with probability min(|g|, 2 s_c) / (2 s_c).
+        accept = u * u * four_s2_ < g2;
+      } else {
+        const double u = (U - share_a_) / (1.0 - share_a_);
+        const std::int64_t f = majorant_.in_slot(rng_.below(slots_, threshold_slots_));
+        accept = f >= 0;
+        if (accept) {
+          i = static_cast<std::uint32_t>(f);
+          j = rng_.below(static_cast<std::uint32_t>(n_ - 1), threshold_n1_);
+          j += j >= i ? 1u : 0u;
+          for (int k = 0; k < D; ++k) g[k] = q_[i].v[k] - q_[j].v[k];
+          g2 = norm2<D>(g);
+          // Accept with probability (|g| - 2 s_c)^+ / (2 (u_max - s_c)), halved for two fast particles.
+          accept = u * excess_bound_ * (q_[j].fast >= 0 ? 2.0 : 1.0) < std::sqrt(g2) - two_s_;
+        }
+      }
+    } else {
+      std::tie(i, j) = next_pair();
+      for (int k = 0; k < D; ++k) g[k] = q_[i].v[k] - q_[j].v[k];
+      g2 = norm2<D>(g);
+    }
+    if (accept) {
+      collide(i, j, g, g2);
+      if (ctr_.collisions >= collision_mark_) {
+        now_ = candidate_time();
+        if (on_collision_mark(reason)) return {reason};
+      }
+    }
+    if (ctr_.events >= stop_.events) {
+      now_ = candidate_time();
+      return {StopReason::events};
+    }
+  }
+}
+
+template <int D, class Kernel, class Thermostat>
+void Simulation<D, Kernel, Thermostat>::collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2) {
+  const Impact<D> imp = Kernel::sample(g, g2, rng_);
+  const double r = p_.restitution;
+  const double f = 0.5 * (1.0 + r);
+  const bool observed = !collision_observers_.empty();
+  if (p_.track_positions || observed) {
+    now_ = candidate_time();
+    if (p_.track_positions) {
+      sync_position(i, now_);
+      sync_position(j, now_);
+    }
+  }
+  Vec<D>& a = q_[i].v;
+  Vec<D>& b = q_[j].v;
+  for (int k = 0; k < D; ++k) {
+    a[k] -= f * imp.gn_n[k];
+    b[k] += f * imp.gn_n[k];
+  }
+  ++ctr_.collisions;
+  ++total_collisions_;
+  const double loss = 0.25 * p_.mass * (1.0 - r * r) * imp.gn_abs2;
+  const double gn = std::sqrt(imp.gn_abs2);
+  ctr_.energy_loss += loss;
+  energy_ -= loss;
+  // J_i . (x_i - x_j) with x_i - x_j = -sigma n at contact: the engine's collisional virial.
+  ctr_.virial += p_.mass * f * p_.sigma * gn;
+  if (observed) {
+    CollisionEvent<D> c{now_, i, j, i, j, {}, {}, r, loss};
+    for (int k = 0; k < D; ++k) {
+      c.separation[k] = gn > 0.0 ? -p_.sigma * imp.gn_n[k] / gn : 0.0;
+      c.impulse[k] = -p_.mass * f * imp.gn_n[k];
+    }
+    for (auto* o : collision_observers_) o->on_collision(c);
+  }
+  if constexpr (Kernel::rate_depends_on_g) {
+    bool restart = majorant_.update(q_, i, norm2<D>(a));
+    restart = majorant_.update(q_, j, norm2<D>(b)) || restart;
+    if (restart) ++stats_.rate_changes;
+    if (refresh_due()) {
+      refresh_bound();
+      restart = true;
+    }
+    if (restart) restart_clock_at(candidate_time());
+  }
+}
+
+template <int D, class Kernel, class Thermostat>
+bool Simulation<D, Kernel, Thermostat>::on_collision_mark(StopReason& reason) {
+  for (auto* o : observers_) {
+    for (;;) {
+      const double requested = o->next_tau();
+      if (collisions_for_tau(requested) > ctr_.collisions) break;
+      o->sample(view_at(now_), Clock::tau);
+      check_sample_advanced(requested, o->next_tau());
+    }
+  }
+  if (ctr_.collisions >= collisions_for_tau(stop_.tau)) {
+    reason = StopReason::tau;
+    return true;
+  }
+  if (ctr_.collisions >= stop_.collisions) {
+    reason = StopReason::collisions;
+    return true;
+  }
+  refresh_marks();
+  return false;
+}
+
+template <int D, class Kernel, class Thermostat>
+bool Simulation<D, Kernel, Thermostat>::on_time_mark(StopReason& reason, bool& restarted) {
+  // Order at one instant, as in the engine: particle events, the thermostat's global action,
+  // samples, stop.
+  const double t = std::max(time_mark_, now_);
+  now_ = t;
+  bool rate_changed = false;
+  if constexpr (Thermostat::has_particle_events) particle_kicks_until(t, rate_changed);
+  if constexpr (Thermostat::has_global_actions) {
+    if (thermo_.next_global_time() <= t) {
+      global_action(t);
+      rate_changed = Kernel::rate_depends_on_g;
+    }
+  }
+  if (rate_changed) {
+    restart_clock_at(t);
+    restarted = true;
+  }
+  for (auto* o : observers_) {
+    for (;;) {
+      const double requested = o->next_time();
+      if (!(requested <= t)) break;
+      o->sample(view_at(t), Clock::time);
+      check_sample_advanced(requested, o->next_time());
+    }
+  }
+  if (stop_.time <= t) {
+    reason = StopReason::time;
+    return true;
+  }
+  refresh_marks();
+  return false;
+}
+
+template <int D, class Kernel, class Thermostat>
+void Simulation<D, Kernel, Thermostat>::global_action(double t) {
+  thermo_.begin_global(t);
+  Vec<D> sum{};
+  for (std::uint32_t i = 0; i < n_; ++i) {
+    if (p_.track_positions) sync_position(i, t);
+    thermo_.kick(i, q_[i].v);
+    for (int k = 0; k < D; ++k) sum[k] += q_[i].v[k];
+  }
+  if (thermo_.removes_centre_of_mass()) {
+    Vec<D> mean;
+    for (int k = 0; k < D; ++k) mean[k] = sum[k] / static_cast<double>(n_);
+    for (auto& r : q_)
+      for (int k = 0; k < D; ++k) r.v[k] -= mean[k];
+  }
+  thermo_.end_global();
+  ++ctr_.global_actions;
+  energy_ = kinetic_energy();
+  refresh_bound();
+}
+
+template <int D, class Kernel, class Thermostat>
+void Simulation<D, Kernel, Thermostat>::particle_kicks_until(double t, bool& rate_changed) {
+  const std::greater<> later;
+  while (!heap_.empty() && heap_.front().first <= t) {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const auto [tk, i] = heap_.back();
+    heap_.pop_back();
+    if (p_.track_positions) sync_position(i, tk);
+    const double before = norm2<D>(q_[i].v);
+    thermo_.particle_kick(i, i, q_[i].v, tk);
+    const double after = norm2<D>(q_[i].v);
+    energy_ += 0.5 * p_.mass * (after - before);
+    ++ctr_.particle_kicks;
+    ++ctr_.events;
+    if constexpr (Kernel::rate_depends_on_g) {
+      if (majorant_.update(q_, i, after)) {
+        ++stats_.rate_changes;
+        rate_changed = true;
+      }
+    }
+    const double next = thermo_.particle_time(i);
+    if (next < never) {
+      heap_.emplace_back(next, i);
+      std::push_heap(heap_.begin(), heap_.end(), later);
+    }
+  }
+}
+
+template <int D, class Kernel, class Thermostat>
+void Simulation<D, Kernel, Thermostat>::rebuild_heap() {
+  heap_.clear();
+  if constexpr (Thermostat::has_particle_events) {
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      const double t = thermo_.particle_time(i);
+      if (t < never) heap_.emplace_back(t, i);
+    }
+    std::make_heap(heap_.begin(), heap_.end(), std::greater<>{});
+  }
+}
+
+template <int D, class Kernel, class Thermostat>
+void Simulation<D, Kernel, Thermostat>::start_thermostat() {
+  std::vector<std::uint32_t> ids(n_);
+  std::iota(ids.begin(), ids.end(), 0u);
+  thermo_.start(now_, ids);
+  rebuild_heap();
+}
+
+template <int D, class Kernel, class Thermostat>
+void Simulation<D, Kernel, Thermostat>::stop_thermostat() {
+  thermo_.stop();
+  heap_.clear();
+}
+
+template <int D, class Kernel, class Thermostat>
+void Simulation<D, Kernel, Thermostat>::reset_clock() {
+  const double t0 = now_;
+  t_base_ -= t0;
+  for (auto& t : tx_) t -= t0;
+  thermo_.shift_time(t0);
+  rebuild_heap();
+  now_ = 0.0;
+  ctr_ = Counters{};
+}
+
+// --- checkpoint state ------------------------------------------------------------------------------
+
+template <int D, class Kernel, class Thermostat>
+StateArrays Simulation<D, Kernel, Thermostat>::save_state() const {
+  StateArrays s;
+  s.put_scalar("dsmc/dimension", std::int64_t{D});
+  s.put_scalar("dsmc/kernel", static_cast<std::int64_t>(Kernel::kind));
+  s.put_scalar("dsmc/N", static_cast<std::uint64_t>(n_));
+  s.put("dsmc/parameters", std::vector<double>{p_.number_density, p_.sigma, p_.mass, p_.chi, p_.restitution,
+                                               p_.maxwell_frequency, p_.refresh_tau, p_.track_positions ? 1.0 : 0.0});
+  s.put("dsmc/seed", std::vector<std::uint64_t>{p_.seed, p_.realisation});
+  s.put("dsmc/clock", std::vector<double>{rate_, t_base_, product_, now_, energy_, refresh_energy_,
+                                          pending_beyond_mark_ ? 1.0 : 0.0});
+  s.put("dsmc/majorant", majorant_.scalars());
+  s.put("dsmc/fast", std::vector<std::uint64_t>(majorant_.fast_list().begin(), majorant_.fast_list().end()));
+  s.put("dsmc/counters/u64",
+        std::vector<std::uint64_t>{ctr_.collisions, ctr_.events, ctr_.crossings, ctr_.invalid_collisions, ctr_.grazing,
+                                   ctr_.global_actions, ctr_.particle_kicks, ctr_.reorders});
+  s.put("dsmc/counters/f64", std::vector<double>{ctr_.virial, ctr_.energy_loss});
+  s.put("dsmc/scheme", std::vector<std::uint64_t>{stats_.candidates, stats_.rate_changes, stats_.bound_refreshes,
+                                                  total_collisions_, next_refresh_});
+  const RandomStream::Position pos = rng_.position();
+  s.put("dsmc/rng", std::vector<std::uint64_t>{pos.blocks, pos.used, pos.has_spare ? 1u : 0u});
+  s.put("dsmc/rng_spare", std::vector<double>{pos.spare});
+  std::vector<std::uint64_t> pairs;
+  for (std::size_t k = 0; k < lookahead; ++k) {
+    const auto& pq = pairs_[(pairs_head_ + k) % lookahead];
+    pairs.push_back(pq.first);
+    pairs.push_back(pq.second);
+  }
+  s.put("dsmc/pending_pairs", std::move(pairs), 2);
+  std::vector<double> v(n_ * D);
+  for (std::size_t i = 0; i < n_; ++i)
+    for (int k = 0; k < D; ++k) v[D * i + k] = q_[i].v[k];
+  s.put("particles/velocity", std::move(v), D);
+  if (p_.track_positions) {
+    std::vector<double> x(n_ * D);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (int k = 0; k < D; ++k) x[D * i + k] = x_[i][k];
+    s.put("particles/position", std::move(x), D);
+    s.put("particles/local_time", tx_);
+  }
+  thermo_.save(s);
+  return s;
+}
+
+template <int D, class Kernel, class Thermostat>
+void Simulation<D, Kernel, Thermostat>::load_state(const StateArrays& s) {
+  if (s.scalar<std::int64_t>("dsmc/dimension") != D)
+    throw std::runtime_error("checkpoint: dsmc/dimension does not match this simulation");
+  if (s.scalar<std::int64_t>("dsmc/kernel") != static_cast<std::int64_t>(Kernel::kind))
+    throw std::runtime_error("checkpoint: dsmc/kernel does not match this simulation");
+  n_ = static_cast<std::size_t>(s.scalar<std::uint64_t>("dsmc/N"));
+  if (n_ < 2) throw std::runtime_error("checkpoint: dsmc/N must be at least 2");
+  const auto& par = s.get<double>("dsmc/parameters", 8);
+  p_.number_density = par[0];
+  p_.sigma = par[1];
+  p_.mass = par[2];
+  p_.chi = par[3];
+  p_.restitution = par[4];
+  p_.maxwell_frequency = par[5];
+  p_.refresh_tau = par[6];
+  p_.track_positions = par[7] != 0.0;
+  const auto& seed = s.get<std::uint64_t>("dsmc/seed", 2);
+  p_.seed = seed[0];
+  p_.realisation = seed[1];
+  p_.validate(Kernel::kind == KernelKind::maxwell);
+  const auto& v = s.get<double>("particles/velocity", n_, D);
+  q_.assign(n_, ParticleRecord<D>{});
+  for (std::size_t i = 0; i < n_; ++i)
+    for (int k = 0; k < D; ++k) q_[i].v[k] = v[D * i + k];
+  const auto& clock = s.get<double>("dsmc/clock", 7);
+  now_ = clock[3];
+  setup();
+  const auto& fast = s.get<std::uint64_t>("dsmc/fast");
+  for (auto f : fast)
+    if (f >= n_) throw std::runtime_error("checkpoint: dsmc/fast out of range");
+  majorant_.restore(s.get<double>("dsmc/majorant", 4), std::vector<std::uint32_t>(fast.begin(), fast.end()), q_);
+  set_rate();
+  rate_ = clock[0];
+  t_base_ = clock[1];
+  product_ = clock[2];
+  energy_ = clock[4];
+  refresh_energy_ = clock[5];
+  pending_beyond_mark_ = clock[6] != 0.0;
+  const auto& cu = s.get<std::uint64_t>("dsmc/counters/u64", 8);
+  ctr_.collisions = cu[0];
+  ctr_.events = cu[1];
+  ctr_.crossings = cu[2];
+  ctr_.invalid_collisions = cu[3];
+  ctr_.grazing = cu[4];
+  ctr_.global_actions = cu[5];
+  ctr_.particle_kicks = cu[6];
+  ctr_.reorders = cu[7];
+  const auto& cf = s.get<double>("dsmc/counters/f64", 2);
+  ctr_.virial = cf[0];
+  ctr_.energy_loss = cf[1];
+  const auto& sc = s.get<std::uint64_t>("dsmc/scheme", 5);
+  stats_ = SchemeStats{sc[0], sc[1], sc[2]};
+  total_collisions_ = sc[3];
+  next_refresh_ = sc[4];
+  const auto& rp = s.get<std::uint64_t>("dsmc/rng", 3);
+  rng_ = RandomStream(p_.seed, p_.realisation);
+  rng_.restore(RandomStream::Position{rp[0], static_cast<std::uint32_t>(rp[1]), rp[2] != 0,
+                                      s.get<double>("dsmc/rng_spare", 1)[0]});
+  const auto& pairs = s.get<std::uint64_t>("dsmc/pending_pairs", lookahead, 2);
+  for (std::size_t k = 0; k < lookahead; ++k) {
+    if (pairs[2 * k] >= n_ || pairs[2 * k + 1] >= n_ || pairs[2 * k] == pairs[2 * k + 1])
+      throw std::runtime_error("checkpoint: dsmc/pending_pairs out of range");
+    pairs_[k] = {static_cast<std::uint32_t>(pairs[2 * k]), static_cast<std::uint32_t>(pairs[2 * k + 1])};
+  }
+  pairs_head_ = 0;
+  if (p_.track_positions) {
+    const auto& x = s.get<double>("particles/position", n_, D);
+    for (std::size_t i = 0; i < n_; ++i)
+      for (int k = 0; k < D; ++k) x_[i][k] = x[D * i + k];
+    tx_ = s.get<double>("particles/local_time", n_);
+  }
+  thermo_.load(s, n_);
+  rebuild_heap();
+}
+
+}  // namespace haff::md::dsmc

@@ -1,0 +1,65 @@
+#pragma once
+// The storage an observer's View<D> (md/view.hpp) reads, filled from the DSMC state at a sample
+// point. DSMC keeps its velocities in a compact array for the collision loop; at a sample the
+// velocities (and, when tracked, the free-flight positions) are copied into the engine's particle
+// layout so that every observer written for the engine runs unchanged. The copy is one pass over
+// N particles per sample, small next to the N/2 collisions of one unit of tau.
+//
+// This is the only place that knows the engine's particle layout: when md/particles.hpp changes
+// (e.g. to ParticleBlock<D> records), only this file follows.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "md/box.hpp"
+#include "md/counters.hpp"
+#include "md/particles.hpp"
+#include "md/vec.hpp"
+#include "md/view.hpp"
+
+namespace haff::md::dsmc {
+
+template <int D>
+class ViewBuffer {
+ public:
+  // Particles in identity order (DSMC never reorders); velocity_of(i) is particle i's velocity.
+  // `positions` may be null (not tracked: every position is the origin); otherwise unfolded
+  // positions at the particles' `local_times`, brought to `time` and folded into the box here with
+  // the image counts kept, so that View::unwrapped_position gives the unfolded position back.
+  template <class VelocityOf>
+  View<D> fill(VelocityOf velocity_of, const Vec<D>* positions, const double* local_times, std::size_t n,
+               const Box<D>& box, double sigma, double mass, double time, const Counters& counters) {
+    if (particles_.size() != n) {
+      particles_.assign(n, Particle<D>{});
+      ids_.resize(n);
+      images_.assign(n * D, 0);
+      for (std::size_t i = 0; i < n; ++i) ids_[i] = static_cast<std::uint32_t>(i);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      Particle<D>& p = particles_[i];
+      p.v = velocity_of(i);
+      p.t = time;  // the view adds v (time - t) = 0 to the stored position
+      if (positions != nullptr) {
+        for (int k = 0; k < D; ++k) {
+          const double L = box.edge[k];
+          const double unfolded = positions[i][k] + p.v[k] * (time - local_times[i]);
+          const double image = std::floor(unfolded / L);
+          double x = unfolded - image * L;
+          if (x >= L) x = 0.0;  // round-off at the upper face
+          p.x[k] = x;
+          images_[D * i + k] = static_cast<std::int32_t>(image);
+        }
+      }
+    }
+    return View<D>(particles_.data(), ids_.data(), images_.data(), n, box, sigma, mass, time, counters);
+  }
+
+ private:
+  std::vector<Particle<D>> particles_;
+  std::vector<std::uint32_t> ids_;
+  std::vector<std::int32_t> images_;
+};
+
+}  // namespace haff::md::dsmc

@@ -1,0 +1,9 @@
+# DSMC solver (md/dsmc/): unit tests, and physics checks against exact results and kinetic theory.
+haff_add_gtest(haff-test-dsmc
+  SOURCES test_simulation.cpp
+  LIBS haff::md
+  LABELS unit)
+haff_add_gtest(haff-test-dsmc-physics
+  SOURCES test_maxwell_model.cpp test_hard_spheres.cpp
+  LIBS haff::md haff::theory GSL::gsl
+  LABELS statistical)

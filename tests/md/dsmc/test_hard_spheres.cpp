@@ -1,0 +1,261 @@
+// The hard-sphere kernel of the DSMC against kinetic theory (haff::theory): the Enskog collision
+// frequency and pressure, relaxation to Maxwell-Boltzmann, the cooling rate and a2 of the
+// homogeneous cooling state, and the elastic velocity autocorrelation. Fixed seeds; each tolerance
+// is stated next to its check.
+#include <gsl/gsl_cdf.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "md/dsmc/instances.hpp"
+#include "md/init/velocities.hpp"
+#include "md/stats/blocking.hpp"
+#include "md/stats/running.hpp"
+#include "test_observers.hpp"
+#include "theory/collision_frequency.hpp"
+#include "theory/sonine.hpp"
+#include "theory/statics.hpp"
+
+namespace haff::md::dsmc {
+namespace {
+
+namespace th = haff::theory;
+using stats::RunningStats;
+
+template <int D>
+Parameters gas_parameters(double n, double r, std::uint64_t seed) {
+  Parameters p;
+  p.number_density = n;
+  p.chi = th::contact_value(th::Gas{D, n, 1.0, 1.0});
+  p.restitution = r;
+  p.seed = seed;
+  return p;
+}
+
+template <int D>
+Simulation<D, HardSphereKernel<D>> gas(std::size_t N, double n, double r, std::uint64_t seed,
+                                       VelocityDistribution dist = VelocityDistribution::gaussian) {
+  return Simulation<D, HardSphereKernel<D>>(draw_velocities<D>(N, dist, 1.0, 1.0, seed, 0),
+                                            gas_parameters<D>(n, r, seed));
+}
+
+// --- collision frequency and pressure ------------------------------------------------------------
+
+// Elastic equilibrium: the collision frequency per particle 2 dC / (N dt) and the collisional
+// pressure from the virial, p/(nT) = 1 + virial/(d N T dt), in 20 blocks of tau = 10 after tau = 5.
+// Theory: the Enskog frequency 2 pi^((d-1)/2)/Gamma(d/2) chi n sigma^(d-1) sqrt(T/m) (a2 = 0 in
+// equilibrium) and the Enskog equation of state 1 + 2^(d-1) phi chi (theory::compressibility_factor).
+// In DSMC both hold exactly for the Maxwellian up to O(1/N) finite-size corrections of <|g|> on
+// the energy shell (below 1e-4 at N = 2e4), so the tolerance is 4 standard errors of the block
+// mean alone; blocks of 10 collisions per particle are far longer than the ~1 collision
+// correlation time, and their spread gives the error.
+template <int D>
+void check_equilibrium(double phi, std::uint64_t seed) {
+  const std::size_t N = 20000;
+  const double n = phi / (D == 3 ? std::numbers::pi / 6.0 : std::numbers::pi / 4.0);
+  const th::Gas g{D, n, 1.0, 1.0};
+  auto sim = gas<D>(N, n, 1.0, seed);
+  sim.run(StopCondition::at_tau(5));
+  sim.reset_clock();
+  const double T = sim.view().temperature();
+  RunningStats freq, pressure;
+  double t0 = 0, c0 = 0, w0 = 0;
+  for (int b = 1; b <= 20; ++b) {
+    sim.run(StopCondition::at_tau(10.0 * b));
+    const double dt = sim.time() - t0;
+    const double dc = static_cast<double>(sim.counters().collisions) - c0;
+    const double dw = sim.counters().virial - w0;
+    freq.add(2.0 * dc / (static_cast<double>(N) * dt) / th::collision_frequency_maxwellian(g, T));
+    pressure.add((1.0 + dw / (D * static_cast<double>(N) * T * dt)) / th::compressibility_factor(D, phi, 1.0));
+    t0 = sim.time();
+    c0 = static_cast<double>(sim.counters().collisions);
+    w0 = sim.counters().virial;
+  }
+  std::printf("d = %d phi = %.2f chi = %.5f: omega/omega_Enskog = %.5f +- %.5f, Z/Z_Enskog = %.5f +- %.5f\n", D, phi,
+              th::contact_value(g), freq.mean(), freq.error(), pressure.mean(), pressure.error());
+  EXPECT_NEAR(freq.mean(), 1.0, 4.0 * freq.error()) << "collision frequency, d = " << D << " phi = " << phi;
+  EXPECT_NEAR(pressure.mean(), 1.0, 4.0 * pressure.error()) << "pressure, d = " << D << " phi = " << phi;
+  EXPECT_NEAR(sim.view().temperature() / T, 1.0, 1e-10);
+}
+
+TEST(HardSpheres, ElasticCollisionFrequencyAndPressureAreEnskogs3D) {
+  check_equilibrium<3>(0.1, 301);
+}
+TEST(HardSpheres, ElasticCollisionFrequencyAndPressureAreEnskogs2D) {
+  check_equilibrium<2>(0.1, 302);
+}
+
+// --- relaxation to Maxwell-Boltzmann ----------------------------------------------------------------
+
+// Kolmogorov-Smirnov p-value for statistic d over m samples [Stephens, J. R. Stat. Soc. B 32, 115
+// (1970), finite-m correction].
+double ks_p_value(double d, std::size_t m) {
+  const double sm = std::sqrt(static_cast<double>(m));
+  const double lambda = (sm + 0.12 + 0.11 / sm) * d;
+  double q = 0;
+  for (int k = 1; k <= 100; ++k) q += 2.0 * (k % 2 ? 1.0 : -1.0) * std::exp(-2.0 * k * k * lambda * lambda);
+  return std::clamp(q, 0.0, 1.0);
+}
+template <int D>
+double ks_gaussian(const View<D>& v, double T) {
+  std::vector<double> c;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int k = 0; k < D; ++k) c.push_back(v.velocity(i)[k]);
+  std::sort(c.begin(), c.end());
+  double d = 0;
+  const double m = static_cast<double>(c.size());
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const double F = gsl_cdf_gaussian_P(c[k], std::sqrt(T));
+    d = std::max({d, std::abs(F - static_cast<double>(k) / m), std::abs(F - static_cast<double>(k + 1) / m)});
+  }
+  return ks_p_value(d, c.size());
+}
+
+// From uniformly distributed components (rejected by the test, p < 1e-10) elastic collisions lead
+// to Maxwell-Boltzmann: after tau = 10 the pooled components pass a Kolmogorov-Smirnov test against
+// a Gaussian of variance T at the 1% level, and a2 (-0.24 at the start in 3D, -0.33 in 2D) is zero
+// within 4 standard errors of a Maxwellian sample, sqrt(8/(d(d+2)) / N) (delta method; 0.0046 at
+// N = 2e4 in 3D).
+template <int D>
+void check_relaxation() {
+  const std::size_t N = 20000;
+  auto sim = gas<D>(N, 0.05, 1.0, 41, VelocityDistribution::uniform);
+  const double T = sim.view().temperature();
+  EXPECT_LT(ks_gaussian<D>(sim.view(), T), 1e-10);
+  const double a2_start = testing::moments_of<D>(sim.view()).a2;
+  sim.run(StopCondition::at_tau(10));
+  const double p = ks_gaussian<D>(sim.view(), T);
+  const double a2 = testing::moments_of<D>(sim.view()).a2;
+  const double se = std::sqrt(8.0 / (D * (D + 2.0)) / static_cast<double>(N));
+  std::printf("d = %d: KS p-value after tau = 10: %.4f; a2 %.4f -> %.5f (+- %.4f)\n", D, p, a2_start, a2, se);
+  EXPECT_GT(p, 0.01);
+  EXPECT_NEAR(a2, 0.0, 4.0 * se);
+}
+
+TEST(HardSpheres, ElasticCollisionsRelaxToMaxwellBoltzmann) {
+  check_relaxation<3>();
+  check_relaxation<2>();
+}
+
+// --- the homogeneous cooling state -------------------------------------------------------------------
+
+struct CoolingMeasurement {
+  double a2, a2_se;      // time average over the scaling regime, blocking error
+  double rate, rate_se;  // -d ln T / d tau, from the energy loss per collision
+};
+
+// Free cooling from a Maxwellian; after tau_relax the distribution has reached its scaling form and
+// a2 is sampled every tau_sample. The cooling rate per collision, eps_tau/d, is measured without
+// fitting from the exact energy bookkeeping: each sample interval gives ln(T_k / T_{k+1}) / dtau.
+template <int D>
+CoolingMeasurement measure_cooling(double r, std::size_t N, double tau_relax, double tau_span, std::uint64_t seed) {
+  auto sim = gas<D>(N, 0.02, r, seed);
+  sim.run(StopCondition::at_tau(tau_relax));
+  sim.reset_clock();
+  const double tau_sample = 1.0;
+  const auto points = static_cast<std::size_t>(tau_span / tau_sample);
+  testing::MomentObserver<D> obs(SampleSchedule::linear(Clock::tau, 0.0, tau_sample, points));
+  sim.add_observer(obs);
+  sim.run(StopCondition::at_tau(tau_span));
+  std::vector<double> a2, rate;
+  const auto& s = obs.samples();
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    a2.push_back(s[k].a2);
+    if (k > 0) rate.push_back(std::log(s[k - 1].T / s[k].T) / (s[k].tau - s[k - 1].tau));
+  }
+  const auto ba = stats::blocking_analysis(a2);
+  const auto br = stats::blocking_analysis(rate);
+  return {ba.mean, ba.error(), br.mean, br.error()};
+}
+
+// a2 of the cooling state and the cooling rate per collision against the first Sonine theory.
+// The rate, -d ln T/d tau = eps_tau / d with eps_tau = eps (1 + 3 a2/16)/(1 - a2/16), depends on a2
+// only through factors 1 + O(a2): evaluated with the measured a2 it must agree within 4 standard
+// errors plus the error of the first-Sonine factors themselves, bounded by their second-order
+// terms, (9/1024 + 15/1024) a2^2 < 5e-6 here (docs/theory.md, section 1 and 4).
+// a2 against van Noije & Ernst [Granular Matter 1, 57 (1998)] and the nonlinear root of
+// Brilliantov & Poeschel [Phys. Rev. E 61, 2809 (2000)]: the first Sonine approximation truncates
+// the expansion of the distribution, and a3 is of the same order as a2 [Brilliantov & Poeschel,
+// EPL 74, 424 (2006)], so the model error of a2 is of order |a2| itself; the check allows 4
+// standard errors plus 25% of |a2_VNE| and reports the measured deviation (docs/dsmc.md has it
+// with long runs).
+template <int D>
+void check_cooling_state(double r, std::uint64_t seed) {
+  const CoolingMeasurement m = measure_cooling<D>(r, 20000, 20.0, 400.0, seed);
+  const double a2_vne = th::a2_linear(D, r, th::SonineState::homogeneous_cooling);
+  const double a2_bp = th::a2_nonlinear(D, r, th::SonineState::homogeneous_cooling);
+  const double eps = 1.0 - r * r;
+  const double rate_theory = eps * (1.0 + 3.0 * m.a2 / 16.0) / (1.0 - m.a2 / 16.0) / D;
+  std::printf(
+      "d = %d r = %.2f: a2 = %.5f +- %.5f (VNE %.5f, BP %.5f, DSMC/VNE - 1 = %+.3f +- %.3f); "
+      "-dlnT/dtau = %.6f +- %.6f (Sonine with measured a2: %.6f)\n",
+      D, r, m.a2, m.a2_se, a2_vne, a2_bp, m.a2 / a2_vne - 1.0, m.a2_se / std::abs(a2_vne), m.rate, m.rate_se,
+      rate_theory);
+  EXPECT_NEAR(m.a2, a2_vne, 4.0 * m.a2_se + 0.25 * std::abs(a2_vne)) << "a2, d = " << D << " r = " << r;
+  EXPECT_NEAR(m.rate, rate_theory, 4.0 * m.rate_se + 5e-6) << "cooling rate, d = " << D << " r = " << r;
+}
+
+TEST(HardSpheres, CoolingStateA2AndCoolingRate3D) {
+  check_cooling_state<3>(0.8, 501);
+}
+TEST(HardSpheres, CoolingStateA2AndCoolingRate2D) {
+  check_cooling_state<2>(0.8, 502);
+}
+
+// --- elastic velocity autocorrelation -----------------------------------------------------------------
+
+// C(tau_w, tau) for elastic hard spheres from 20 waiting times 20 apart in one run of N = 2e4.
+// Initial slope: d ln C/d tau at tau -> tau_w is exactly -nu_D/omega = -(1 + r)/d for a Maxwellian
+// (docs/theory.md, section 6): -2/3 in 3D, -1 in 2D, up to O(1/N). It is estimated by the
+// chord over the first lag, -ln C(0.1)/0.1, whose curvature bias is -(1/2) c2 0.1 with c2 the
+// second derivative of ln C (|c2| < 0.05 per collision^2, from the later-lag rates measured here),
+// so below 0.003; the tolerance is 4 standard errors plus that.
+// Later lags: the decay slows (the conditional velocity relaxes non-exponentially beyond the first
+// Chapman-Enskog approximation); the local rate over lags 2-5 is reported and checked to lie
+// below the initial rate and above 90% of it.
+template <int D>
+void check_autocorrelation(std::uint64_t seed) {
+  const std::size_t N = 20000;
+  auto sim = gas<D>(N, 0.02, 1.0, seed);
+  sim.run(StopCondition::at_tau(5));
+  sim.reset_clock();
+  const std::vector<double> lags{0.1, 0.5, 1.0, 2.0, 3.0, 5.0};
+  std::vector<RunningStats> lnC(lags.size());
+  RunningStats initial, later;
+  for (int w = 0; w < 20; ++w) {
+    testing::AutocorrelationObserver<D> obs(20.0 * w, lags);
+    sim.clear_observers();
+    sim.add_observer(obs);
+    sim.run(StopCondition::at_tau(20.0 * w + lags.back()));
+    const auto& s = obs.samples();
+    const double c0 = s[0].value;
+    for (std::size_t k = 0; k < lags.size(); ++k) lnC[k].add(std::log(s[k + 1].value / c0));
+    initial.add(-std::log(s[1].value / c0) / s[1].lag);
+    later.add(-std::log(s[6].value / s[4].value) / (s[6].lag - s[4].lag));
+    sim.run(StopCondition::at_tau(20.0 * (w + 1)));
+  }
+  const double gamma0 = 2.0 / D;  // (1 + r)/d, r = 1
+  std::printf(
+      "d = %d elastic: initial rate %.4f +- %.4f (theory %.4f); rate over lags 2-5: %.4f +- %.4f (%.1f%% "
+      "below)\n",
+      D, initial.mean(), initial.error(), gamma0, later.mean(), later.error(), 100.0 * (1.0 - later.mean() / gamma0));
+  for (std::size_t k = 0; k < lags.size(); ++k)
+    std::printf("   lag %.1f: -ln C/lag = %.4f +- %.4f\n", lags[k], -lnC[k].mean() / lags[k], lnC[k].error() / lags[k]);
+  EXPECT_NEAR(initial.mean(), gamma0, 4.0 * initial.error() + 0.003);
+  EXPECT_LT(later.mean(), gamma0);
+  EXPECT_GT(later.mean(), 0.9 * gamma0);
+}
+
+TEST(HardSpheres, ElasticAutocorrelationDecay3D) {
+  check_autocorrelation<3>(601);
+}
+TEST(HardSpheres, ElasticAutocorrelationDecay2D) {
+  check_autocorrelation<2>(602);
+}
+
+}  // namespace
+}  // namespace haff::md::dsmc

@@ -1,0 +1,101 @@
+// The inelastic Maxwell model in DSMC against its exact results [Ben-Naim & Krapivsky, Phys. Rev.
+// E 66, 011309 (2002)], here in their exact finite-N form.
+//
+// With pair rates independent of g and n uniform on the sphere, <(g.n)^2> = g^2/d. For N particles
+// with zero total momentum, summed over the N(N-1) ordered pairs, sum (v_i - v_j)^2 = 2N sum v_i^2,
+// so one collision changes the temperature on average by
+//     E[T' | state] = T (1 - eps/(d (N - 1))),   eps = 1 - r^2,
+// and, with S(C) = sum_i v_i(C_w) . v_i(C) and E[Delta v_i] = -(1 + r)/(2d) (v_i - v_j),
+//     E[S' | state] = S (1 - (1 + r)/(d (N - 1))).
+// Both are linear, so E[T(C)] = T0 rho_T^C and E[S(C)] = E[S(C_w)] rho_C^(C - C_w) exactly, for any
+// N; with tau = 2C/N they become T0 exp(-eps tau/(2d)) and exp(-(1 + r)(tau - tau_w)/(2d)) as
+// N -> infinity, the Ben-Naim-Krapivsky laws (errata of the seed paper: the rate is (1 + r), not
+// (1 + eps), and the sign negative). The candidate times form a Poisson process of rate N omega/2,
+// so the time of the C-th collision has mean 2C/(N omega) and variance 4C/(N omega)^2.
+//
+// Each check averages R independent realisations of a per-realisation statistic whose expectation
+// is known exactly; the tolerance is 4 standard errors of the mean (two-sided false-alarm rate
+// 6e-5 per check, fixed seeds make the outcome deterministic).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "md/dsmc/instances.hpp"
+#include "md/init/velocities.hpp"
+#include "md/stats/running.hpp"
+#include "test_observers.hpp"
+
+namespace haff::md::dsmc {
+namespace {
+
+using stats::RunningStats;
+
+template <int D>
+void check_maxwell_model(double r, std::size_t n, int realisations) {
+  const double eps = 1.0 - r * r;
+  const double omega = 0.8;
+  const std::vector<double> taus{1.0, 2.0, 4.0, 8.0};
+  const double tau_w = 2.0;
+  const std::vector<double> lags{0.5, 1.0, 2.0, 4.0};
+  std::vector<RunningStats> zT(taus.size()), zC(lags.size()), zt(taus.size());
+  std::vector<double> decay_T(taus.size()), decay_C(lags.size());
+  for (int k = 0; k < realisations; ++k) {
+    Parameters p;
+    p.restitution = r;
+    p.maxwell_frequency = omega;
+    p.seed = 2024;
+    p.realisation = static_cast<std::uint64_t>(k);
+    Simulation<D, MaxwellKernel<D>> sim(
+        draw_velocities<D>(n, VelocityDistribution::gaussian, 1.0, 1.0, 77, static_cast<std::uint64_t>(k)), p);
+    testing::MomentObserver<D> T_obs(SampleSchedule(Clock::tau, taus));
+    testing::AutocorrelationObserver<D> C_obs(tau_w, lags);
+    sim.add_observer(T_obs);
+    sim.add_observer(C_obs);
+    sim.run(StopCondition::at_tau(taus.back()));
+    const double rho_T = 1.0 - eps / (D * (static_cast<double>(n) - 1.0));
+    const double rho_C = 1.0 - (1.0 + r) / (D * (static_cast<double>(n) - 1.0));
+    for (std::size_t m = 0; m < taus.size(); ++m) {
+      const auto& s = T_obs.samples()[m];
+      const double expected = std::pow(rho_T, static_cast<double>(s.collisions));
+      zT[m].add(s.T - expected);  // T0 = 1 exactly (draw_velocities)
+      decay_T[m] = expected;
+      // Time of the C-th collision: mean 2C/(N omega); scaled by its own standard deviation.
+      const double c = static_cast<double>(s.collisions);
+      zt[m].add((s.time - 2.0 * c / (static_cast<double>(n) * omega)) / (2.0 * std::sqrt(c) / (n * omega)));
+    }
+    const double S_w = C_obs.samples()[0].value;
+    for (std::size_t m = 0; m < lags.size(); ++m) {
+      const auto& s = C_obs.samples()[m + 1];
+      const double factor = std::pow(rho_C, static_cast<double>(s.collisions));
+      zC[m].add(s.value - factor * S_w);
+      decay_C[m] = factor;
+    }
+  }
+  for (std::size_t m = 0; m < taus.size(); ++m) {
+    std::printf(
+        "d = %d r = %.2f tau = %.1f: <T> - T0 rho^C = %+.2e +- %.1e (T0 rho^C = %.6f, N -> inf %.6f); "
+        "t: %+.2f +- %.2f sd\n",
+        D, r, taus[m], zT[m].mean(), zT[m].error(), decay_T[m], std::exp(-eps * taus[m] / (2.0 * D)), zt[m].mean(),
+        zt[m].error());
+    EXPECT_NEAR(zT[m].mean(), 0.0, 4.0 * zT[m].error()) << "T at tau = " << taus[m];
+    // The scaled time deviations have unit variance: their mean is within 4/sqrt(R).
+    EXPECT_NEAR(zt[m].mean(), 0.0, 4.0 / std::sqrt(static_cast<double>(realisations))) << "t at tau = " << taus[m];
+  }
+  for (std::size_t m = 0; m < lags.size(); ++m) {
+    std::printf("d = %d r = %.2f lag = %.1f: <S> - rho^dC <S_w> = %+.2e +- %.1e (rho^dC = %.6f, N -> inf %.6f)\n", D, r,
+                lags[m], zC[m].mean(), zC[m].error(), decay_C[m], std::exp(-(1.0 + r) * lags[m] / (2.0 * D)));
+    EXPECT_NEAR(zC[m].mean(), 0.0, 4.0 * zC[m].error()) << "C at lag " << lags[m];
+  }
+}
+
+TEST(MaxwellModel, TemperatureAndAutocorrelationDecayExactly3D) {
+  check_maxwell_model<3>(0.5, 1000, 200);
+}
+TEST(MaxwellModel, TemperatureAndAutocorrelationDecayExactly2D) {
+  check_maxwell_model<2>(0.8, 1000, 200);
+}
+
+}  // namespace
+}  // namespace haff::md::dsmc
