@@ -4,6 +4,7 @@ add_library(haff_theory
   checks.cpp
   statics.cpp
   sonine.cpp
+  second_sonine.cpp
   collision_frequency.cpp
   heating.cpp
   cooling.cpp

@@ -100,5 +100,11 @@ const char* name(GridSpacing v) {
 const char* name(Clock v) {
   return v == Clock::tau ? "tau" : "t";
 }
+const char* name(Solver v) {
+  return v == Solver::edmd ? "edmd" : "dsmc";
+}
+const char* name(DsmcKernel v) {
+  return v == DsmcKernel::hard_sphere ? "hard-sphere" : "maxwell";
+}
 
 }  // namespace haff::md::config

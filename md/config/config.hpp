@@ -21,6 +21,10 @@ enum class NoiseDistribution { uniform, gaussian };
 enum class GridSpacing { none, linear, log, list };
 // The clock in which sampling points are given: tau = 2 (collisions) / N, or physical time t.
 enum class Clock { tau, t };
+// The solver: event-driven molecular dynamics, or DSMC of the homogeneous Boltzmann-Enskog
+// equation (md/dsmc/), and the DSMC collision kernel.
+enum class Solver { edmd, dsmc };
+enum class DsmcKernel { hard_sphere, maxwell };
 
 struct SystemConfig {
   int d = 3;
@@ -31,6 +35,7 @@ struct SystemConfig {
   double sigma = 1.0;
   double mass = 1.0;
   std::int64_t seed = 1;
+  Solver solver = Solver::edmd;
 
   // Box edge lengths: `box` when given, else the cube of volume N / n.
   [[nodiscard]] std::vector<double> box_edges() const;
@@ -97,6 +102,15 @@ struct HistogramConfig {
   bool operator==(const HistogramConfig&) const = default;
 };
 
+// DSMC only (system.solver = "dsmc").
+struct DsmcConfig {
+  DsmcKernel kernel = DsmcKernel::hard_sphere;
+  std::optional<double> chi;                // Enskog factor; absent: the contact value at the density
+  std::optional<double> maxwell_frequency;  // Maxwell kernel; absent: the hard-sphere rate at T0
+  bool track_positions = false;
+  bool operator==(const DsmcConfig&) const = default;
+};
+
 struct SamplingConfig {
   std::vector<std::string> observables{"time", "temperature", "kinetic_energy", "collision_rate", "velocity_moments"};
   std::vector<std::string> two_time{"velocity_autocorrelation"};
@@ -136,6 +150,7 @@ struct RunConfig {
   EquilibrationConfig equilibration;
   ProductionConfig production;
   ThermostatConfig thermostat;
+  DsmcConfig dsmc;
   SamplingConfig sampling;
   EnsembleConfig ensemble;
   OutputConfig output;
@@ -151,5 +166,7 @@ const char* name(ThermostatKind v);
 const char* name(NoiseDistribution v);
 const char* name(GridSpacing v);
 const char* name(Clock v);
+const char* name(Solver v);
+const char* name(DsmcKernel v);
 
 }  // namespace haff::md::config

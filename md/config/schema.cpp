@@ -48,6 +48,14 @@ template <>
 struct EnumNames<Clock> {
   static constexpr std::array values{Clock::tau, Clock::t};
 };
+template <>
+struct EnumNames<Solver> {
+  static constexpr std::array values{Solver::edmd, Solver::dsmc};
+};
+template <>
+struct EnumNames<DsmcKernel> {
+  static constexpr std::array values{DsmcKernel::hard_sphere, DsmcKernel::maxwell};
+};
 
 template <class T>
 struct IsOptional : std::false_type {};
@@ -222,6 +230,12 @@ Condition heated() {
 Condition two_time_on() {
   return {[](const RunConfig& c) { return !c.sampling.tau_w.empty(); }, "`sampling.tau_w` is not empty"};
 }
+Condition dsmc_solver() {
+  return {[](const RunConfig& c) { return c.system.solver == Solver::dsmc; }, "`system.solver` = \"dsmc\""};
+}
+Condition dsmc_kernel(DsmcKernel k, const char* text) {
+  return {[k](const RunConfig& c) { return c.system.solver == Solver::dsmc && c.dsmc.kernel == k; }, text};
+}
 Condition histograms_on() {
   return {[](const RunConfig& c) { return !c.sampling.histogram.tau.empty(); },
           "`sampling.histogram.tau` is not empty"};
@@ -317,6 +331,14 @@ std::vector<KeySpec> build_schema() {
                   .why("1: a fixed seed makes a run reproducible by default; change it for an independent "
                        "ensemble."));
 
+  k.push_back(Key("system.solver", HAFF_FIELD(system.solver))
+                  .doc("The solver: \"edmd\" (event-driven molecular dynamics of the particles in the box) or "
+                       "\"dsmc\" (direct simulation Monte Carlo of the homogeneous Boltzmann-Enskog equation for "
+                       "the same gas, Bird's method: no positions, molecular chaos exact; docs/dsmc.md). The box "
+                       "then only sets the density; placement plays no part.")
+                  .why("\"edmd\": the paper's method; DSMC is the reference that separates kinetic theory's "
+                       "approximations from the correlations of the real gas."));
+
   // [initial]
   k.push_back(Key("initial.T0", HAFF_FIELD(initial.T0))
                   .doc("Initial temperature T = m <v^2>/d, reached exactly by rescaling the drawn velocities "
@@ -396,6 +418,37 @@ std::vector<KeySpec> build_schema() {
                        "same variance 1/12.")
                   .why("\"uniform\": the paper's scheme.")
                   .used_when(heated()));
+
+  // [dsmc]
+  k.push_back(Key("dsmc.kernel", HAFF_FIELD(dsmc.kernel))
+                  .doc("DSMC collision kernel: \"hard-sphere\" (pair rate chi n pi^((d-1)/2)/Gamma((d+1)/2) "
+                       "sigma^(d-1) |g|, the Boltzmann-Enskog equation of the hard spheres) or \"maxwell\" (rate "
+                       "independent of the relative velocity, the inelastic Maxwell model of Ben-Naim and "
+                       "Krapivsky, Phys. Rev. E 66, 011309 (2002)).")
+                  .why("\"hard-sphere\": the particles the engine simulates.")
+                  .used_when(dsmc_solver()));
+  k.push_back(Key("dsmc.chi", HAFF_FIELD(dsmc.chi))
+                  .doc("Enskog factor of the hard-sphere rate, a constant (the pair correlation at contact of a "
+                       "homogeneous gas); 1 gives the Boltzmann equation.")
+                  .above(0.0)
+                  .when_absent("the contact value at the packing fraction of `system.n` (Carnahan-Starling in 3D, "
+                               "Henderson in 2D), as in the kinetic theory")
+                  .used_when(dsmc_kernel(DsmcKernel::hard_sphere,
+                                         "`system.solver` = \"dsmc\" and `dsmc.kernel` = "
+                                         "\"hard-sphere\"")));
+  k.push_back(
+      Key("dsmc.maxwell_frequency", HAFF_FIELD(dsmc.maxwell_frequency))
+          .doc("Collision frequency per particle of the Maxwell kernel (constant in time): tau advances "
+               "at this rate.")
+          .above(0.0)
+          .when_absent("the hard-sphere Enskog frequency of the gas at `initial.T0`")
+          .used_when(dsmc_kernel(DsmcKernel::maxwell, "`system.solver` = \"dsmc\" and `dsmc.kernel` = \"maxwell\"")));
+  k.push_back(Key("dsmc.track_positions", HAFF_FIELD(dsmc.track_positions))
+                  .doc("Integrate each particle's free flights (x += v dt between its collisions) so that "
+                       "displacement observables (mean-square displacement) can be measured; costs one logarithm "
+                       "per collision for its time.")
+                  .why("false: the homogeneous gas needs no positions.")
+                  .used_when(dsmc_solver()));
 
   // [sampling]
   k.push_back(Key("sampling.observables", HAFF_FIELD(sampling.observables))
@@ -552,6 +605,7 @@ std::string section_doc(std::string_view section) {
   if (section == "equilibration") return "The elastic phase that prepares the state production starts from.";
   if (section == "production") return "The measured phase: collision rule and when to stop.";
   if (section == "thermostat") return "Energy input during production.";
+  if (section == "dsmc") return "The DSMC solver (`system.solver` = \"dsmc\", docs/dsmc.md).";
   if (section == "sampling") return "What is measured, and when.";
   if (section == "sampling.tau") return "The one-time sampling grid in tau (collisions per particle).";
   if (section == "sampling.t") return "An optional one-time sampling grid in time t.";

@@ -142,6 +142,11 @@ class Checks {
   void production() {
     const auto& p = c_.production;
     required_when();
+    if (c_.system.solver == Solver::dsmc && p.rule != CollisionRule::constant && clean({"production.rule"}))
+      error(fmt::format("production.rule = {} is not available with system.solver = \"dsmc\": the DSMC solver "
+                        "has constant restitution only (production.rule = \"constant\")",
+                        quote_toml(name(p.rule))),
+            {"production.rule"});
     if (!p.tau_max && !p.t_max && !p.collisions_max &&
         clean({"production.tau_max", "production.t_max", "production.collisions_max"}))
       error(

@@ -264,14 +264,18 @@ class Simulation {
     if constexpr (Kernel::rate_depends_on_g) {
       majorant_.template refresh<D>(q_, temperature_estimate());
       energy_ = kinetic_energy();
-      refresh_energy_ = energy_ / refresh_cooling;
+      refresh_energy_low_ = energy_ / refresh_cooling;
+      refresh_energy_high_ = energy_ * refresh_cooling;
       next_refresh_ = total_collisions_ + refresh_interval_;
       ++stats_.bound_refreshes;
     }
   }
-  // Due when the gas has cooled by 10% since the last refresh (the bound is then ~5% loose) or
-  // after refresh_interval_ collisions.
-  [[nodiscard]] bool refresh_due() const { return total_collisions_ >= next_refresh_ || energy_ < refresh_energy_; }
+  // Due when the gas has cooled by 10% since the last refresh (the bound is then ~5% loose),
+  // heated by as much (the split speed is then off its optimum), or after refresh_interval_
+  // collisions.
+  [[nodiscard]] bool refresh_due() const {
+    return total_collisions_ >= next_refresh_ || energy_ < refresh_energy_low_ || energy_ > refresh_energy_high_;
+  }
 
   // Draws candidates until one lies before the next time mark, handling the marks passed on the
   // way. Returns true when the run must stop (reason set). A candidate found beyond a mark at
@@ -368,7 +372,8 @@ class Simulation {
   double excess_bound_ = 0.0;  // 2 (u_max - s_c)
   std::uint32_t slots_ = 1, threshold_slots_ = 0;
   double energy_ = 0.0;                 // kinetic energy, followed through collisions and kicks
-  double refresh_energy_ = 0.0;         // energy at the last refresh / refresh_cooling
+  double refresh_energy_low_ = 0.0;     // energy at the last refresh / refresh_cooling
+  double refresh_energy_high_ = 0.0;    // energy at the last refresh * refresh_cooling
   std::uint64_t total_collisions_ = 0;  // never reset: schedules the refreshes
   std::uint64_t refresh_interval_ = 1;
   std::uint64_t next_refresh_ = 1;

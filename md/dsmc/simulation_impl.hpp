@@ -186,16 +186,24 @@ void Simulation<D, Kernel, Thermostat>::global_action(double t) {
     thermo_.kick(i, q_[i].v);
     for (int k = 0; k < D; ++k) sum[k] += q_[i].v[k];
   }
-  if (thermo_.removes_centre_of_mass()) {
-    Vec<D> mean;
+  Vec<D> mean{};
+  if (thermo_.removes_centre_of_mass())
     for (int k = 0; k < D; ++k) mean[k] = sum[k] / static_cast<double>(n_);
-    for (auto& r : q_)
-      for (int k = 0; k < D; ++k) r.v[k] -= mean[k];
+  // One more pass: the centre-of-mass removal, the energy and the majorant's fast list and bound
+  // (raised if needed; the exact recomputation waits for its usual schedule).
+  double e = 0.0;
+  for (std::uint32_t i = 0; i < n_; ++i) {
+    Vec<D>& v = q_[i].v;
+    for (int k = 0; k < D; ++k) v[k] -= mean[k];
+    const double v2 = norm2<D>(v);
+    e += v2;
+    if constexpr (Kernel::rate_depends_on_g) {
+      if (majorant_.update(q_, i, v2)) ++stats_.rate_changes;
+    }
   }
+  energy_ = 0.5 * p_.mass * e;
   thermo_.end_global();
   ++ctr_.global_actions;
-  energy_ = kinetic_energy();
-  refresh_bound();
 }
 
 template <int D, class Kernel, class Thermostat>
@@ -274,8 +282,8 @@ StateArrays Simulation<D, Kernel, Thermostat>::save_state() const {
   s.put("dsmc/parameters", std::vector<double>{p_.number_density, p_.sigma, p_.mass, p_.chi, p_.restitution,
                                                p_.maxwell_frequency, p_.refresh_tau, p_.track_positions ? 1.0 : 0.0});
   s.put("dsmc/seed", std::vector<std::uint64_t>{p_.seed, p_.realisation});
-  s.put("dsmc/clock", std::vector<double>{rate_, t_base_, product_, now_, energy_, refresh_energy_,
-                                          pending_beyond_mark_ ? 1.0 : 0.0});
+  s.put("dsmc/clock", std::vector<double>{rate_, t_base_, product_, now_, energy_, refresh_energy_low_,
+                                          refresh_energy_high_, pending_beyond_mark_ ? 1.0 : 0.0});
   s.put("dsmc/majorant", majorant_.scalars());
   s.put("dsmc/fast", std::vector<std::uint64_t>(majorant_.fast_list().begin(), majorant_.fast_list().end()));
   s.put("dsmc/counters/u64",
@@ -334,7 +342,7 @@ void Simulation<D, Kernel, Thermostat>::load_state(const StateArrays& s) {
   q_.assign(n_, ParticleRecord<D>{});
   for (std::size_t i = 0; i < n_; ++i)
     for (int k = 0; k < D; ++k) q_[i].v[k] = v[D * i + k];
-  const auto& clock = s.get<double>("dsmc/clock", 7);
+  const auto& clock = s.get<double>("dsmc/clock", 8);
   now_ = clock[3];
   setup();
   const auto& fast = s.get<std::uint64_t>("dsmc/fast");
@@ -346,8 +354,9 @@ void Simulation<D, Kernel, Thermostat>::load_state(const StateArrays& s) {
   t_base_ = clock[1];
   product_ = clock[2];
   energy_ = clock[4];
-  refresh_energy_ = clock[5];
-  pending_beyond_mark_ = clock[6] != 0.0;
+  refresh_energy_low_ = clock[5];
+  refresh_energy_high_ = clock[6];
+  pending_beyond_mark_ = clock[7] != 0.0;
   const auto& cu = s.get<std::uint64_t>("dsmc/counters/u64", 8);
   ctr_.collisions = cu[0];
   ctr_.events = cu[1];

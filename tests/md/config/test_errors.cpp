@@ -36,7 +36,7 @@ TEST(ConfigErrors, UnknownKeyIsNamedWithSuggestionAndAllowedKeys) {
 TEST(ConfigErrors, UnknownSectionIsNamed) {
   expect_single_error(std::string(minimal_toml) + "[thermostats]\nkind = \"none\"\n", {},
                       "unknown section \"thermostats\" (did you mean \"thermostat\"?); the sections are: system, "
-                      "initial, equilibration, production, thermostat, sampling, ensemble, output, checkpoint");
+                      "initial, equilibration, production, thermostat, dsmc, sampling, ensemble, output, checkpoint");
   expect_single_error({"verbose=true"}, "unknown section \"verbose\"");
 }
 

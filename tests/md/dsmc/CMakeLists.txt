@@ -1,9 +1,9 @@
 # DSMC solver (md/dsmc/): unit tests, and physics checks against exact results and kinetic theory.
 haff_add_gtest(haff-test-dsmc
-  SOURCES test_simulation.cpp
+  SOURCES test_simulation.cpp test_config.cpp
   LIBS haff::md
   LABELS unit)
 haff_add_gtest(haff-test-dsmc-physics
-  SOURCES test_maxwell_model.cpp test_hard_spheres.cpp
+  SOURCES test_maxwell_model.cpp test_hard_spheres.cpp test_heated.cpp
   LIBS haff::md haff::theory GSL::gsl
   LABELS statistical)

@@ -17,6 +17,7 @@
 #include "md/stats/running.hpp"
 #include "test_observers.hpp"
 #include "theory/collision_frequency.hpp"
+#include "theory/second_sonine.hpp"
 #include "theory/sonine.hpp"
 #include "theory/statics.hpp"
 
@@ -177,25 +178,29 @@ CoolingMeasurement measure_cooling(double r, std::size_t N, double tau_relax, do
 // only through factors 1 + O(a2): evaluated with the measured a2 it must agree within 4 standard
 // errors plus the error of the first-Sonine factors themselves, bounded by their second-order
 // terms, (9/1024 + 15/1024) a2^2 < 5e-6 here (docs/theory.md, section 1 and 4).
-// a2 against van Noije & Ernst [Granular Matter 1, 57 (1998)] and the nonlinear root of
-// Brilliantov & Poeschel [Phys. Rev. E 61, 2809 (2000)]: the first Sonine approximation truncates
-// the expansion of the distribution, and a3 is of the same order as a2 [Brilliantov & Poeschel,
-// EPL 74, 424 (2006)], so the model error of a2 is of order |a2| itself; the check allows 4
-// standard errors plus 25% of |a2_VNE| and reports the measured deviation (docs/dsmc.md has it
-// with long runs).
+// a2 against van Noije & Ernst [Granular Matter 1, 57 (1998)], the first Sonine approximation.
+// It truncates the Sonine expansion of the distribution, and a3 is of the same order as a2
+// [Brilliantov & Poeschel, EPL 74, 424 (2006)]. The model error allowed is twice the change of a2
+// from the first to the second Sonine approximation (theory::second_sonine), i.e. the truncation
+// error is assumed to fall at least by half from one order to the next; against the second Sonine
+// a2 itself, once that change. Tolerances: 4 standard errors (blocking) plus the model error. The
+// measured deviations are reported here and, from long runs, in docs/dsmc.md.
 template <int D>
 void check_cooling_state(double r, std::uint64_t seed) {
   const CoolingMeasurement m = measure_cooling<D>(r, 20000, 20.0, 400.0, seed);
   const double a2_vne = th::a2_linear(D, r, th::SonineState::homogeneous_cooling);
   const double a2_bp = th::a2_nonlinear(D, r, th::SonineState::homogeneous_cooling);
+  const double a2_second = th::second_sonine(D, r, th::SonineState::homogeneous_cooling).a2;
+  const double first_correction = std::abs(a2_second - a2_vne);
   const double eps = 1.0 - r * r;
   const double rate_theory = eps * (1.0 + 3.0 * m.a2 / 16.0) / (1.0 - m.a2 / 16.0) / D;
   std::printf(
-      "d = %d r = %.2f: a2 = %.5f +- %.5f (VNE %.5f, BP %.5f, DSMC/VNE - 1 = %+.3f +- %.3f); "
+      "d = %d r = %.2f: a2 = %.5f +- %.5f (VNE %.5f, BP %.5f, second Sonine %.5f; DSMC/VNE - 1 = %+.3f +- %.3f); "
       "-dlnT/dtau = %.6f +- %.6f (Sonine with measured a2: %.6f)\n",
-      D, r, m.a2, m.a2_se, a2_vne, a2_bp, m.a2 / a2_vne - 1.0, m.a2_se / std::abs(a2_vne), m.rate, m.rate_se,
+      D, r, m.a2, m.a2_se, a2_vne, a2_bp, a2_second, m.a2 / a2_vne - 1.0, m.a2_se / std::abs(a2_vne), m.rate, m.rate_se,
       rate_theory);
-  EXPECT_NEAR(m.a2, a2_vne, 4.0 * m.a2_se + 0.25 * std::abs(a2_vne)) << "a2, d = " << D << " r = " << r;
+  EXPECT_NEAR(m.a2, a2_vne, 4.0 * m.a2_se + 2.0 * first_correction) << "a2 vs VNE, d = " << D << " r = " << r;
+  EXPECT_NEAR(m.a2, a2_second, 4.0 * m.a2_se + first_correction) << "a2 vs second Sonine, d = " << D << " r = " << r;
   EXPECT_NEAR(m.rate, rate_theory, 4.0 * m.rate_se + 5e-6) << "cooling rate, d = " << D << " r = " << r;
 }
 

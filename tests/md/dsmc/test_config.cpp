@@ -1,0 +1,67 @@
+// The DSMC keys of the run configuration (md/config/schema.cpp): system.solver and [dsmc].
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "md/config/load.hpp"
+#include "md/config/serialise.hpp"
+
+namespace haff::md::config {
+namespace {
+
+const char* base = R"(
+[system]
+N = 1000
+solver = "dsmc"
+[production]
+r = 0.9
+tau_max = 10.0
+)";
+
+std::string error_of(const std::string& toml, const std::vector<std::string>& sets = {}) {
+  try {
+    load_string(toml, "test", sets);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DsmcConfig, SolverAndKernelLoadAndRoundTrip) {
+  const Loaded a = load_string(base, "test");
+  EXPECT_EQ(a.config.system.solver, Solver::dsmc);
+  EXPECT_EQ(a.config.dsmc.kernel, DsmcKernel::hard_sphere);
+  EXPECT_FALSE(a.config.dsmc.chi.has_value());
+  EXPECT_TRUE(a.warnings.empty());
+  const Loaded b = load_string(base, "test", {"dsmc.kernel=maxwell", "dsmc.maxwell_frequency=0.3"});
+  EXPECT_EQ(b.config.dsmc.kernel, DsmcKernel::maxwell);
+  EXPECT_EQ(b.config.dsmc.maxwell_frequency, 0.3);
+  EXPECT_EQ(from_toml(to_toml(b.config), "round-trip"), b.config);
+  EXPECT_NE(to_toml(b.config).find("kernel = \"maxwell\""), std::string::npos);
+  // The engine stays the default.
+  EXPECT_EQ(load_string("[system]\nN = 10\n[production]\nr = 1.0\ntau_max = 1.0\n", "t").config.system.solver,
+            Solver::edmd);
+}
+
+TEST(DsmcConfig, BadValuesNameTheirKeys) {
+  EXPECT_NE(error_of(base, {"system.solver=mc"}).find("system.solver"), std::string::npos);
+  EXPECT_NE(error_of(base, {"dsmc.kernel=soft"}).find("dsmc.kernel"), std::string::npos);
+  EXPECT_NE(error_of(base, {"dsmc.chi=-1.0"}).find("dsmc.chi"), std::string::npos);
+  const std::string tc = error_of(base, {"production.rule=tc", "production.t_c=0.1"});
+  EXPECT_NE(tc.find("production.rule"), std::string::npos) << tc;
+  EXPECT_NE(tc.find("dsmc"), std::string::npos) << tc;
+}
+
+TEST(DsmcConfig, KeysWithoutEffectWarn) {
+  // The Maxwell frequency with the hard-sphere kernel, and any dsmc key with the engine.
+  const Loaded a = load_string(base, "test", {"dsmc.maxwell_frequency=0.3"});
+  ASSERT_EQ(a.warnings.size(), 1u);
+  EXPECT_NE(a.warnings[0].find("dsmc.maxwell_frequency"), std::string::npos);
+  const Loaded b = load_string(base, "test", {"system.solver=edmd", "dsmc.chi=1.2"});
+  ASSERT_EQ(b.warnings.size(), 1u);
+  EXPECT_NE(b.warnings[0].find("dsmc.chi"), std::string::npos);
+  EXPECT_FALSE(b.config.dsmc.chi.has_value());  // reset: it has no effect
+}
+
+}  // namespace
+}  // namespace haff::md::config
