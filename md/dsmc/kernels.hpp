@@ -67,8 +67,9 @@ struct Impact {
 template <int D>
 inline Vec<D> uniform_unit_vector(RandomStream& rng) {
   for (;;) {
-    const double a = rng.uniform_symmetric();
-    const double b = rng.uniform_symmetric();
+    const std::uint32_t* w = rng.take<2>();
+    const double a = RandomStream::to_uniform_symmetric(w[0]);
+    const double b = RandomStream::to_uniform_symmetric(w[1]);
     const double s = a * a + b * b;
     if (s >= 1.0 || s == 0.0) continue;
     if constexpr (D == 3) {

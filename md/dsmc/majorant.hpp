@@ -36,21 +36,26 @@ namespace haff::md::dsmc {
 
 class SpeedSplitMajorant {
  public:
-  // Recomputes u_max exactly, chooses s_c from the speed distribution and rebuilds the fast list.
-  // `temperature_hint` (> 0) scales the histogram of speeds used to choose s_c.
+  // Recomputes u_max exactly, chooses s_c from the speed distribution and rebuilds the fast list;
+  // returns sum |v|^2. `temperature_hint` (> 0) scales the histogram of speeds used to choose s_c.
   template <int D, class Record>
-  void refresh(std::vector<Record>& q, double temperature_hint) {
+  double refresh(std::vector<Record>& q, double temperature_hint) {
     const std::size_t n = q.size();
-    // Pass 1: the largest |v|^2 and a histogram of |v|^2 in bins of width T/8 (64 thermal units).
+    // Pass 1: the largest |v|^2, the sum, and a histogram of |v|^2 in bins of width T/8 (64
+    // thermal units) over every 4th particle, plenty to place s_c near its optimum.
     const double scale = temperature_hint > 0.0 ? 8.0 / temperature_hint : 0.0;
     std::array<std::uint32_t, bins + 1> hist{};
-    double m = 0.0;
-    for (const auto& r : q) {
-      const double v2 = norm2<D>(r.v);
+    double m = 0.0, sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v2 = norm2<D>(q[i].v);
       m = std::max(m, v2);
-      const double b = v2 * scale;
-      ++hist[b < static_cast<double>(bins) ? static_cast<std::size_t>(b) : bins];
+      sum += v2;
+      if (i % 4 == 0) {
+        const double b = v2 * scale;
+        ++hist[b < static_cast<double>(bins) ? static_cast<std::size_t>(b) : bins];
+      }
     }
+    const double sampled = static_cast<double>((n + 3) / 4);
     u2max_ = m;
     const double umax = std::sqrt(m);
     // Choose s_c = sqrt(k / scale) minimising the candidate rate N s + 2 n_slots(s) (u_max - s).
@@ -62,7 +67,8 @@ class SpeedSplitMajorant {
       const double s2 = static_cast<double>(k) / scale;
       if (!(s2 < m)) continue;
       const double s = std::sqrt(s2);
-      const double cost = static_cast<double>(n) * s + 2.0 * static_cast<double>(slots_for(above)) * (umax - s);
+      const auto fast = static_cast<std::size_t>(static_cast<double>(above) * static_cast<double>(n) / sampled);
+      const double cost = static_cast<double>(n) * s + 2.0 * static_cast<double>(slots_for(fast)) * (umax - s);
       if (cost < best_cost) {
         best_cost = cost;
         best_s2 = s2;
@@ -81,6 +87,7 @@ class SpeedSplitMajorant {
       }
     }
     slots_ = slots_for(fast_.size());
+    return sum;
   }
 
   // After record i's velocity changed (squared speed v2): keeps the fast list current. Returns true

@@ -33,19 +33,41 @@ class RandomStream {
     if (used_ == buffer_words) refill();
     return buffer_[used_++];
   }
+  // The next k <= 8 words at once, consecutive in the buffer (one bounds check instead of k; the
+  // words left over at the end of a buffer are skipped, deterministically).
+  template <int k>
+  [[gnu::always_inline]] const std::uint32_t* take() {
+    static_assert(k > 0 && k <= 8);
+    if (used_ > buffer_words - k) refill();
+    const std::uint32_t* w = &buffer_[static_cast<std::size_t>(used_)];
+    used_ += k;
+    return w;
+  }
+  static double to_uniform_open(std::uint32_t w) { return (static_cast<double>(w) + 1.0) * 0x1.0p-32; }
+  static double to_uniform(std::uint32_t w) { return static_cast<double>(w) * 0x1.0p-32; }
+  static double to_uniform_symmetric(std::uint32_t w) {
+    return static_cast<double>(static_cast<std::int32_t>(w)) * 0x1.0p-31;
+  }
+  // Lemire's method on a given first word; further words, if rejected, from the stream.
+  [[gnu::always_inline]] std::uint32_t below_from(std::uint32_t w, std::uint32_t n, std::uint32_t threshold) {
+    std::uint64_t m = static_cast<std::uint64_t>(w) * n;
+    while (static_cast<std::uint32_t>(m) < threshold) m = static_cast<std::uint64_t>(next32()) * n;
+    return static_cast<std::uint32_t>(m >> 32);
+  }
+
   // Next 64 random bits (two words).
   std::uint64_t next64() {
     const std::uint64_t hi = next32();
     return (hi << 32) | next32();
   }
   // Uniform on (0, 1] with 32-bit resolution: safe for log() and for products.
-  double uniform_open() { return (static_cast<double>(next32()) + 1.0) * 0x1.0p-32; }
+  double uniform_open() { return to_uniform_open(next32()); }
   // Uniform on [0, 1) with 32-bit resolution.
-  double uniform() { return static_cast<double>(next32()) * 0x1.0p-32; }
+  double uniform() { return to_uniform(next32()); }
   // Uniform on [0, 1) with 53-bit resolution (two words).
   double uniform53() { return static_cast<double>(next64() >> 11) * 0x1.0p-53; }
   // Uniform on [-1, 1) with 32-bit resolution.
-  double uniform_symmetric() { return static_cast<double>(static_cast<std::int32_t>(next32())) * 0x1.0p-31; }
+  double uniform_symmetric() { return to_uniform_symmetric(next32()); }
 
   // Uniform integer in [0, n), 0 < n < 2^32, without bias: Lemire's multiply-and-reject method
   // (D. Lemire, ACM Trans. Model. Comput. Simul. 29, 3 (2019)). `threshold` is (2^32 - n) mod n,

@@ -199,13 +199,17 @@ class Simulation {
   }
 
   // --- candidate pairs -----------------------------------------------------------------------------
-  // A uniformly random pair i != j.
-  [[gnu::always_inline]] std::pair<std::uint32_t, std::uint32_t> draw_pair() {
+  // A uniformly random pair i != j from two words.
+  [[gnu::always_inline]] std::pair<std::uint32_t, std::uint32_t> draw_pair(std::uint32_t w0, std::uint32_t w1) {
     const auto n = static_cast<std::uint32_t>(n_);
-    const std::uint32_t i = rng_.below(n, threshold_n_);
-    std::uint32_t j = rng_.below(n - 1, threshold_n1_);
+    const std::uint32_t i = rng_.below_from(w0, n, threshold_n_);
+    std::uint32_t j = rng_.below_from(w1, n - 1, threshold_n1_);
     j += j >= i ? 1u : 0u;
     return {i, j};
+  }
+  std::pair<std::uint32_t, std::uint32_t> draw_pair() {
+    const std::uint32_t* w = rng_.take<2>();
+    return draw_pair(w[0], w[1]);
   }
   // Uniform pairs are drawn `lookahead` candidates before they are tested and their records
   // prefetched: the pair does not depend on the state, and a candidate costs a few nanoseconds
@@ -214,9 +218,9 @@ class Simulation {
     for (auto& pq : pairs_) pq = draw_pair();
     pairs_head_ = 0;
   }
-  [[gnu::always_inline]] std::pair<std::uint32_t, std::uint32_t> next_pair() {
+  [[gnu::always_inline]] std::pair<std::uint32_t, std::uint32_t> next_pair(std::uint32_t w0, std::uint32_t w1) {
     const auto pq = pairs_[pairs_head_];
-    const auto fresh = draw_pair();
+    const auto fresh = draw_pair(w0, w1);
     pairs_[pairs_head_] = fresh;
     pairs_head_ = (pairs_head_ + 1) % lookahead;
     __builtin_prefetch(&q_[fresh.first], 1);
@@ -243,9 +247,10 @@ class Simulation {
       const double rb = majorant_.rate_b(rate_constant_);
       rate_ = ra + rb;
       share_a_ = rate_ > 0.0 ? ra / rate_ : 1.0;
-      four_s2_ = 4.0 * majorant_.split_speed2();
+      // The acceptance tests of md/dsmc/simulation_impl.hpp with the rescaling of U folded in.
+      accept_a_ = 4.0 * majorant_.split_speed2() / (share_a_ * share_a_);
       two_s_ = 2.0 * majorant_.split_speed();
-      excess_bound_ = majorant_.excess_bound();
+      accept_b_ = share_a_ < 1.0 ? majorant_.excess_bound() / (1.0 - share_a_) : 0.0;
       slots_ = majorant_.slots();
       threshold_slots_ = RandomStream::rejection_threshold(slots_);
     } else {
@@ -262,8 +267,7 @@ class Simulation {
   // Exact speed bound, new split speed and fast list (hard spheres).
   void refresh_bound() {
     if constexpr (Kernel::rate_depends_on_g) {
-      majorant_.template refresh<D>(q_, temperature_estimate());
-      energy_ = kinetic_energy();
+      energy_ = 0.5 * p_.mass * majorant_.template refresh<D>(q_, temperature_estimate());
       refresh_energy_low_ = energy_ / refresh_cooling;
       refresh_energy_high_ = energy_ * refresh_cooling;
       next_refresh_ = total_collisions_ + refresh_interval_;
@@ -366,10 +370,10 @@ class Simulation {
 
   // Hard spheres: the two-part majorant and the constants of its acceptance tests.
   SpeedSplitMajorant majorant_;
-  double share_a_ = 1.0;       // fraction of candidates from part A
-  double four_s2_ = 0.0;       // (2 s_c)^2
-  double two_s_ = 0.0;         // 2 s_c
-  double excess_bound_ = 0.0;  // 2 (u_max - s_c)
+  double share_a_ = 1.0;   // fraction of candidates from part A
+  double accept_a_ = 0.0;  // (2 s_c / share_a)^2
+  double two_s_ = 0.0;     // 2 s_c
+  double accept_b_ = 0.0;  // 2 (u_max - s_c) / (1 - share_a)
   std::uint32_t slots_ = 1, threshold_slots_ = 0;
   double energy_ = 0.0;                 // kinetic energy, followed through collisions and kicks
   double refresh_energy_low_ = 0.0;     // energy at the last refresh / refresh_cooling

@@ -29,34 +29,35 @@ RunResult Simulation<D, Kernel, Thermostat>::run(const StopCondition& stop) {
     Vec<D> g;
     double g2 = 0.0;
     bool accept = true;
+    // Three words: the part and acceptance uniform, and two for the pair.
+    const std::uint32_t* w = rng_.take<3>();
     if constexpr (Kernel::rate_depends_on_g) {
       // Part A or B of the majorant (md/dsmc/majorant.hpp), then thinning. One uniform picks the
       // part and, rescaled to [0, 1), is the acceptance uniform of that part (composition method;
       // the rescaled uniform keeps a resolution of 2^-32 / share, below 3e-9 for either part).
-      const double U = rng_.uniform();
+      const double U = RandomStream::to_uniform(w[0]);
       if (U < share_a_) {
-        const double u = U / share_a_;
-        std::tie(i, j) = next_pair();
+        std::tie(i, j) = next_pair(w[1], w[2]);
         for (int k = 0; k < D; ++k) g[k] = q_[i].v[k] - q_[j].v[k];
         g2 = norm2<D>(g);
-        // Accept with probability min(|g|, 2 s_c) / (2 s_c).
-        accept = u * u * four_s2_ < g2;
+        // Accept with probability min(|g|, 2 s_c) / (2 s_c): (U / share)^2 (2 s_c)^2 < g^2.
+        accept = U * U * accept_a_ < g2;
       } else {
-        const double u = (U - share_a_) / (1.0 - share_a_);
-        const std::int64_t f = majorant_.in_slot(rng_.below(slots_, threshold_slots_));
+        const double u = U - share_a_;  // uniform on [0, 1 - share)
+        const std::int64_t f = majorant_.in_slot(rng_.below_from(w[1], slots_, threshold_slots_));
         accept = f >= 0;
         if (accept) {
           i = static_cast<std::uint32_t>(f);
-          j = rng_.below(static_cast<std::uint32_t>(n_ - 1), threshold_n1_);
+          j = rng_.below_from(w[2], static_cast<std::uint32_t>(n_ - 1), threshold_n1_);
           j += j >= i ? 1u : 0u;
           for (int k = 0; k < D; ++k) g[k] = q_[i].v[k] - q_[j].v[k];
           g2 = norm2<D>(g);
           // Accept with probability (|g| - 2 s_c)^+ / (2 (u_max - s_c)), halved for two fast particles.
-          accept = u * excess_bound_ * (q_[j].fast >= 0 ? 2.0 : 1.0) < std::sqrt(g2) - two_s_;
+          accept = u * accept_b_ * (q_[j].fast >= 0 ? 2.0 : 1.0) < std::sqrt(g2) - two_s_;
         }
       }
     } else {
-      std::tie(i, j) = next_pair();
+      std::tie(i, j) = next_pair(w[1], w[2]);
       for (int k = 0; k < D; ++k) g[k] = q_[i].v[k] - q_[j].v[k];
       g2 = norm2<D>(g);
     }

@@ -213,46 +213,53 @@ TEST(HardSpheres, CoolingStateA2AndCoolingRate2D) {
 
 // --- elastic velocity autocorrelation -----------------------------------------------------------------
 
-// C(tau_w, tau) for elastic hard spheres from 20 waiting times 20 apart in one run of N = 2e4.
+// C(tau_w, tau) for elastic hard spheres from 40 waiting times 10 apart in one run of N = 2e4
+// (10 collisions per particle decorrelate the velocities to e^-7 and less).
 // Initial slope: d ln C/d tau at tau -> tau_w is exactly -nu_D/omega = -(1 + r)/d for a Maxwellian
-// (docs/theory.md, section 6): -2/3 in 3D, -1 in 2D, up to O(1/N). It is estimated by the
-// chord over the first lag, -ln C(0.1)/0.1, whose curvature bias is -(1/2) c2 0.1 with c2 the
-// second derivative of ln C (|c2| < 0.05 per collision^2, from the later-lag rates measured here),
-// so below 0.003; the tolerance is 4 standard errors plus that.
-// Later lags: the decay slows (the conditional velocity relaxes non-exponentially beyond the first
-// Chapman-Enskog approximation); the local rate over lags 2-5 is reported and checked to lie
-// below the initial rate and above 90% of it.
+// (docs/theory.md, section 6): -2/3 in 3D, -1 in 2D, up to O(1/N). It is estimated by the chord
+// over the first lag, -ln C(0.1)/0.1, whose curvature bias is (1/2) |c2| 0.1 with c2 the second
+// derivative of ln C (|c2| < 0.03 per collision^2 from the rates measured here), so below 0.002;
+// the tolerance is 4 standard errors plus that.
+// Later lags: the decay slows, since the velocity of a tagged particle does not relax
+// exponentially beyond the first Chapman-Enskog (Sonine) approximation. The local rate over lags
+// 1-3 is measured; the check is that the slow-down, (initial rate) - (later rate), paired per
+// waiting time, is positive and below 10% of the initial rate. About 2.5% (3D) and 4% (2D) are
+// expected from longer runs (docs/dsmc.md), 4-6 standard errors of this test.
 template <int D>
 void check_autocorrelation(std::uint64_t seed) {
   const std::size_t N = 20000;
   auto sim = gas<D>(N, 0.02, 1.0, seed);
   sim.run(StopCondition::at_tau(5));
   sim.reset_clock();
-  const std::vector<double> lags{0.1, 0.5, 1.0, 2.0, 3.0, 5.0};
+  const std::vector<double> lags{0.1, 0.5, 1.0, 2.0, 3.0};
   std::vector<RunningStats> lnC(lags.size());
-  RunningStats initial, later;
-  for (int w = 0; w < 20; ++w) {
-    testing::AutocorrelationObserver<D> obs(20.0 * w, lags);
+  RunningStats initial, later, slowdown;
+  for (int w = 0; w < 40; ++w) {
+    testing::AutocorrelationObserver<D> obs(10.0 * w, lags);
     sim.clear_observers();
     sim.add_observer(obs);
-    sim.run(StopCondition::at_tau(20.0 * w + lags.back()));
+    sim.run(StopCondition::at_tau(10.0 * w + lags.back()));
     const auto& s = obs.samples();
     const double c0 = s[0].value;
     for (std::size_t k = 0; k < lags.size(); ++k) lnC[k].add(std::log(s[k + 1].value / c0));
-    initial.add(-std::log(s[1].value / c0) / s[1].lag);
-    later.add(-std::log(s[6].value / s[4].value) / (s[6].lag - s[4].lag));
-    sim.run(StopCondition::at_tau(20.0 * (w + 1)));
+    const double g0 = -std::log(s[1].value / c0) / s[1].lag;
+    const double g1 = -std::log(s[5].value / s[3].value) / (s[5].lag - s[3].lag);
+    initial.add(g0);
+    later.add(g1);
+    slowdown.add(g0 - g1);
+    sim.run(StopCondition::at_tau(10.0 * (w + 1)));
   }
   const double gamma0 = 2.0 / D;  // (1 + r)/d, r = 1
   std::printf(
-      "d = %d elastic: initial rate %.4f +- %.4f (theory %.4f); rate over lags 2-5: %.4f +- %.4f (%.1f%% "
-      "below)\n",
-      D, initial.mean(), initial.error(), gamma0, later.mean(), later.error(), 100.0 * (1.0 - later.mean() / gamma0));
+      "d = %d elastic: initial rate %.4f +- %.4f (theory %.4f); rate over lags 1-3: %.4f +- %.4f; slow-down %.4f "
+      "+- %.4f (%.1f%%)\n",
+      D, initial.mean(), initial.error(), gamma0, later.mean(), later.error(), slowdown.mean(), slowdown.error(),
+      100.0 * slowdown.mean() / gamma0);
   for (std::size_t k = 0; k < lags.size(); ++k)
     std::printf("   lag %.1f: -ln C/lag = %.4f +- %.4f\n", lags[k], -lnC[k].mean() / lags[k], lnC[k].error() / lags[k]);
-  EXPECT_NEAR(initial.mean(), gamma0, 4.0 * initial.error() + 0.003);
-  EXPECT_LT(later.mean(), gamma0);
-  EXPECT_GT(later.mean(), 0.9 * gamma0);
+  EXPECT_NEAR(initial.mean(), gamma0, 4.0 * initial.error() + 0.002);
+  EXPECT_GT(slowdown.mean(), 0.0);
+  EXPECT_LT(slowdown.mean(), 0.1 * gamma0);
 }
 
 TEST(HardSpheres, ElasticAutocorrelationDecay3D) {
