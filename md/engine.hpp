@@ -17,8 +17,11 @@
 // (md/thermostats/): the hot loop has no virtual calls. Observers (md/observers/) are called
 // only at their sample points. md/engine.cpp instantiates the standard combinations.
 
+#include <time.h>
+
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -34,6 +37,7 @@
 #include "md/cells.hpp"
 #include "md/collapse.hpp"
 #include "md/counters.hpp"
+#include "md/huge_buffer.hpp"
 #include "md/observers/observer.hpp"
 #include "md/particles.hpp"
 #include "md/permute.hpp"
@@ -69,6 +73,20 @@ struct EngineOptions {
   double collapse_ratio = 1e-9;
 };
 
+// CPU time of global thermostat actions: the kick itself (positions brought up to date, velocities
+// kicked, centre of mass removed) and the prediction of every particle's events that follows.
+struct GlobalActionTiming {
+  std::uint64_t global_actions = 0;
+  double kick_seconds = 0.0;
+  double predict_seconds = 0.0;
+};
+
+inline double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct RunResult {
   StopReason reason;
 };
@@ -99,13 +117,14 @@ class Engine {
     validate_initial(init);
     allocate();
     for (std::size_t i = 0; i < n_; ++i) {
-      Particle<D>& q = p_[i];
+      Particle<D>& q = hot(i);
       for (int k = 0; k < D; ++k) {
         q.x[k] = box_.wrap(init.positions[i][k], k);
         q.v[k] = init.velocities[i][k];
-        ev_[i].cell[k] = grid_.coordinate_of(q.x[k], k);
+        slot(i).cell[k] = grid_.coordinate_of(q.x[k], k);
       }
-      id_[i] = static_cast<std::uint32_t>(i);
+      slot(i).cell_lin = grid_.linear(slot(i).cell);
+      blk_[i].slot.id = static_cast<std::uint32_t>(i);
     }
     rule_.resize(n_);
     rebuild_cell_lists();
@@ -132,7 +151,7 @@ class Engine {
   void reset_clock();
   // Thermostat actions start at the current time (the first global action at now + dt).
   void start_thermostat() {
-    thermo_.start(now_, id_);
+    thermo_.start(now_, ids_in_memory_order());
     refresh_horizon_and_repredict();
   }
   void stop_thermostat() {
@@ -166,6 +185,9 @@ class Engine {
   [[nodiscard]] double sigma() const { return sigma_; }
   [[nodiscard]] double mass() const { return mass_; }
   [[nodiscard]] std::uint64_t total_events() const { return total_events_; }
+  // CPU time spent in global thermostat actions (not part of the saved state).
+  [[nodiscard]] const GlobalActionTiming& global_action_timing() const { return timing_; }
+  void reset_global_action_timing() { timing_ = {}; }
   // Bytes held by the per-particle and per-cell arrays.
   [[nodiscard]] std::size_t memory_bytes() const;
 
@@ -197,12 +219,11 @@ class Engine {
     const double density = static_cast<double>(n_) / box_.volume();
     const double edge = options_.cell_edge > 0.0 ? options_.cell_edge : default_cell_edge<D>(density, sigma_);
     grid_ = CellGrid<D>::make(box_, sigma_, edge);
-    p_.assign(n_, Particle<D>{});
-    ev_.assign(n_, EventSlot<D>{});
-    id_.assign(n_, 0);
-    image_.assign(n_ * D, 0);
+    build_axis_tables();
+    blk_ = BlockArray<D>(n_);
+    image_.assign(n_, std::array<std::int32_t, D>{});
+    queue_ = Calendar<BlockLinks>(BlockLinks{blk_.data()}, static_cast<std::uint32_t>(n_));
     head_.assign(static_cast<std::size_t>(grid_.total()), -1);
-    queue_ = CalendarQueue(static_cast<std::uint32_t>(n_));
     collapse_.block = options_.collapse_block;
     collapse_.ratio = options_.collapse_ratio;
     collapse_.reset(now_);
@@ -213,63 +234,98 @@ class Engine {
     return static_cast<std::uint64_t>(options_.reorder_events_per_particle * static_cast<double>(n_)) + 1;
   }
 
+  Particle<D>& hot(std::uint32_t i) { return blk_[i].hot; }
+  const Particle<D>& hot(std::uint32_t i) const { return blk_[i].hot; }
+  EventSlot<D>& slot(std::uint32_t i) { return blk_[i].slot; }
+  const EventSlot<D>& slot(std::uint32_t i) const { return blk_[i].slot; }
+  [[nodiscard]] std::vector<std::uint32_t> ids_in_memory_order() const {
+    std::vector<std::uint32_t> ids(n_);
+    for (std::uint32_t i = 0; i < n_; ++i) ids[i] = blk_[i].slot.id;
+    return ids;
+  }
+
   [[nodiscard]] View<D> view_at(double t) const {
-    return View<D>(p_.data(), id_.data(), image_.data(), n_, box_, sigma_, mass_, t, ctr_);
+    return View<D>(blk_.data(), image_.data(), n_, box_, sigma_, mass_, t, ctr_);
   }
 
   // Brings particle i's stored position to time t.
   void sync(std::uint32_t i, double t) {
-    Particle<D>& q = p_[i];
+    Particle<D>& q = hot(i);
     const double dt = t - q.t;
     for (int k = 0; k < D; ++k) q.x[k] += q.v[k] * dt;
     q.t = t;
   }
 
-  [[nodiscard]] std::int32_t cell_index(std::uint32_t i) const { return grid_.linear(ev_[i].cell); }
+  [[nodiscard]] std::int32_t cell_index(std::uint32_t i) const { return slot(i).cell_lin; }
 
   void rebuild_cell_lists() {
     std::fill(head_.begin(), head_.end(), -1);
     // Insert in decreasing index order so each list runs in increasing memory order.
     for (std::size_t k = n_; k-- > 0;) {
       const std::int32_t c = cell_index(static_cast<std::uint32_t>(k));
-      p_[k].next = head_[c];
+      hot(k).next = head_[c];
       head_[c] = static_cast<std::int32_t>(k);
     }
+    rebuild_occupancy();
   }
   void cell_remove(std::uint32_t i, std::int32_t c) {
     std::int32_t* link = &head_[c];
-    while (*link != static_cast<std::int32_t>(i)) link = &p_[*link].next;
-    *link = p_[i].next;
+    while (*link != static_cast<std::int32_t>(i)) link = &hot(*link).next;
+    *link = hot(i).next;
+    if (head_[c] < 0) occupied_[static_cast<std::size_t>(c) >> 6] &= ~(std::uint64_t{1} << (c & 63));
   }
   void cell_insert(std::uint32_t i, std::int32_t c) {
-    p_[i].next = head_[c];
+    hot(i).next = head_[c];
     head_[c] = static_cast<std::int32_t>(i);
+    occupied_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
+  }
+  [[nodiscard]] bool is_occupied(std::int32_t c) const {
+    return (occupied_[static_cast<std::size_t>(c) >> 6] >> (c & 63)) & 1u;
+  }
+  // One bit per cell, set when its list is not empty: tens of kB to a few MB, so it stays in the
+  // core's cache while the head array (32 times larger) would not; empty cells, about three in
+  // four at n = 0.02, then cost no memory access at all.
+  void rebuild_occupancy() {
+    occupied_.assign((head_.size() + 63) / 64, 0);
+    for (std::size_t c = 0; c < head_.size(); ++c)
+      if (head_[c] >= 0) occupied_[c >> 6] |= std::uint64_t{1} << (c & 63);
   }
 
-  // Neighbour cell coordinates and the periodic shift that maps a neighbour's stored position to
-  // the image adjacent to `c`, per axis and offset -1, 0, +1.
-  struct Neighbourhood {
-    std::array<std::array<std::int32_t, 3>, D> coord;
-    std::array<std::array<double, 3>, D> shift;
+  // Neighbours of cell coordinate c along axis k, for offsets -1, 0, +1: their contribution to
+  // the linear cell index, and the periodic shift that maps a neighbour's stored coordinate to the
+  // image adjacent to c; and the cell's boundaries. Tabulated once per grid (a few kB).
+  struct Axis {
+    std::array<std::int32_t, 3> lin;
+    std::array<double, 3> shift;
+    double lower, upper;
   };
-  [[nodiscard]] Neighbourhood neighbourhood(const std::array<std::int32_t, D>& c) const {
-    Neighbourhood nb;
-    for (int k = 0; k < D; ++k)
-      for (int o = 0; o < 3; ++o) {
-        std::int32_t b = c[k] + o - 1;
-        double s = 0.0;
-        if (b < 0) {
-          b += grid_.count[k];
-          s = -box_.edge[k];
-        } else if (b >= grid_.count[k]) {
-          b -= grid_.count[k];
-          s = box_.edge[k];
+  void build_axis_tables() {
+    stride_[0] = 1;
+    for (int k = 1; k < D; ++k) stride_[k] = stride_[k - 1] * grid_.count[k - 1];
+    for (int k = 0; k < D; ++k) {
+      const std::int32_t n = grid_.count[k];
+      axis_table_[k].resize(static_cast<std::size_t>(n));
+      for (std::int32_t c = 0; c < n; ++c) {
+        Axis& a = axis_table_[k][static_cast<std::size_t>(c)];
+        for (int o = 0; o < 3; ++o) {
+          std::int32_t b = c + o - 1;
+          double sh = 0.0;
+          if (b < 0) {
+            b += n;
+            sh = -box_.edge[k];
+          } else if (b >= n) {
+            b -= n;
+            sh = box_.edge[k];
+          }
+          a.lin[o] = b * stride_[k];
+          a.shift[o] = sh;
         }
-        nb.coord[k][o] = b;
-        nb.shift[k][o] = s;
+        a.lower = grid_.lower(c, k);
+        a.upper = grid_.upper(c, k);
       }
-    return nb;
+    }
   }
+  [[nodiscard]] const Axis& axis(int k, std::int32_t c) const { return axis_table_[k][static_cast<std::size_t>(c)]; }
 
   // Best collision candidate of particle i during a scan, in absolute time.
   struct Candidate {
@@ -277,116 +333,262 @@ class Engine {
     std::uint32_t partner;
   };
 
-  // Checks i (synced to now_) against every particle in cell `c` (neighbour images shifted by
-  // `shift`), improving `best`. `skip` is a particle that cannot collide with i (its partner at
-  // contact, separating).
-  void scan_cell(std::uint32_t i, std::uint32_t skip, std::int32_t c, const Vec<D>& shift, Candidate& best) const {
-    const Particle<D>& pi = p_[i];
-    for (std::int32_t js = head_[c]; js >= 0; js = p_[js].next) {
-      const auto j = static_cast<std::uint32_t>(js);
-      if (j == i || j == skip) continue;
-      const Particle<D>& q = p_[j];
-      const double dtj = now_ - q.t;
-      Vec<D> r, v;
-      for (int k = 0; k < D; ++k) {
-        v[k] = q.v[k] - pi.v[k];
-        r[k] = (q.x[k] + shift[k]) + q.v[k] * dtj - pi.x[k];
+  static void prefetch(const void* p) { __builtin_prefetch(p, 0, 3); }
+
+  // Pair check of i with j: `origin` is i's position (synced to now_) minus the periodic shift of
+  // j's cell, so that j's stored position needs no shift; improves `best`.
+  void check_pair(const Vec<D>& origin, const Vec<D>& vi, std::uint32_t j, Candidate& best) const {
+    const Particle<D>& pj = hot(j);
+    const double dtj = now_ - pj.t;
+    Vec<D> r, v;
+    for (int k = 0; k < D; ++k) {
+      v[k] = pj.v[k] - vi[k];
+      r[k] = (pj.x[k] + pj.v[k] * dtj) - origin[k];
+    }
+    const double dt = contact_time_before<D>(r, v, sigma2_, best.time - now_);
+    if (dt == never) return;
+    const double t = now_ + dt;
+    if (t < best.time || (t == best.time && j < best.partner)) best = Candidate{t, j};
+  }
+
+  // Scans M cells: all heads are read first and the first particle of every non-empty cell
+  // prefetched, so the memory accesses of different cells overlap instead of queueing behind
+  // unpredictable "is this cell empty" branches. origin_of(k) gives i's position minus the
+  // periodic shift of cell k (see check_pair).
+  template <int M, class OriginOf>
+  void scan_cells(std::uint32_t i, std::uint32_t skip, const std::array<std::int32_t, M>& cell, OriginOf&& origin_of,
+                  Candidate& best) const {
+    std::uint32_t mask = 0;
+    for (int k = 0; k < M; ++k) mask |= static_cast<std::uint32_t>(is_occupied(cell[k])) << k;
+    std::array<std::int32_t, M> first;
+    for (std::uint32_t m = mask; m != 0; m &= m - 1) {
+      const int k = std::countr_zero(m);
+      first[k] = head_[cell[k]];
+    }
+    for (std::uint32_t m = mask; m != 0; m &= m - 1) prefetch(&blk_[first[std::countr_zero(m)]].hot);
+    const Vec<D>& vi = hot(i).v;
+    for (std::uint32_t m = mask; m != 0; m &= m - 1) {
+      const int k = std::countr_zero(m);
+      const Vec<D> origin = origin_of(k);
+      for (std::int32_t js = first[k]; js >= 0; js = hot(js).next) {
+        const auto j = static_cast<std::uint32_t>(js);
+        if (j != i && j != skip) check_pair(origin, vi, j, best);
       }
-      const double dt = contact_time_before<D>(r, v, sigma2_, best.time - now_);
-      if (dt == never) continue;
-      const double t = now_ + dt;
-      if (t < best.time || (t == best.time && j < best.partner)) best = Candidate{t, j};
     }
   }
 
   // Full prediction for i, synced to now_: the earliest collision over its 3^D neighbour cells
   // (up to the horizon) and its crossing.
   void predict(std::uint32_t i, std::uint32_t skip) {
-    EventSlot<D>& e = ev_[i];
+    EventSlot<D>& e = slot(i);
     Candidate best{horizon_, no_particle};
-    const Neighbourhood nb = neighbourhood(e.cell);
+    const Axis& ax = axis(0, e.cell[0]);
+    const Axis& ay = axis(1, e.cell[1]);
     if constexpr (D == 3) {
+      const Axis& az = axis(2, e.cell[2]);
+      std::array<std::int32_t, 27> cell;
+      int k = 0;
       for (int oz = 0; oz < 3; ++oz)
         for (int oy = 0; oy < 3; ++oy) {
-          const std::int32_t row = grid_.count[0] * (nb.coord[1][oy] + grid_.count[1] * nb.coord[2][oz]);
-          for (int ox = 0; ox < 3; ++ox)
-            scan_cell(i, skip, row + nb.coord[0][ox], Vec<D>{nb.shift[0][ox], nb.shift[1][oy], nb.shift[2][oz]}, best);
+          const std::int32_t row = az.lin[oz] + ay.lin[oy];
+          for (int ox = 0; ox < 3; ++ox) cell[k++] = row + ax.lin[ox];
         }
+      const Vec<3>& x = hot(i).x;
+      scan_cells<27>(
+          i, skip, cell,
+          [&](int m) {
+            return Vec<3>{x[0] - ax.shift[m % 3], x[1] - ay.shift[(m / 3) % 3], x[2] - az.shift[m / 9]};
+          },
+          best);
     } else {
-      for (int oy = 0; oy < 3; ++oy) {
-        const std::int32_t row = grid_.count[0] * nb.coord[1][oy];
-        for (int ox = 0; ox < 3; ++ox)
-          scan_cell(i, skip, row + nb.coord[0][ox], Vec<D>{nb.shift[0][ox], nb.shift[1][oy]}, best);
-      }
+      std::array<std::int32_t, 9> cell;
+      int k = 0;
+      for (int oy = 0; oy < 3; ++oy)
+        for (int ox = 0; ox < 3; ++ox) cell[k++] = ay.lin[oy] + ax.lin[ox];
+      const Vec<2>& x = hot(i).x;
+      scan_cells<9>(
+          i, skip, cell,
+          [&](int m) {
+            return Vec<2>{x[0] - ax.shift[m % 3], x[1] - ay.shift[m / 3]};
+          },
+          best);
     }
     set_candidate(i, best);
     compute_crossing(i);
   }
 
   void set_candidate(std::uint32_t i, const Candidate& best) {
-    EventSlot<D>& e = ev_[i];
+    EventSlot<D>& e = slot(i);
     if (best.partner == no_particle) {
       e.collision = never;
       e.partner = no_particle;
     } else {
       e.collision = best.time;
       e.partner = best.partner;
-      e.partner_count = p_[best.partner].count;
+      e.partner_count = hot(best.partner).count;
     }
   }
 
   // Time at which i (at its local time) leaves its cell, and through which face.
   void compute_crossing(std::uint32_t i) {
-    const Particle<D>& q = p_[i];
-    EventSlot<D>& e = ev_[i];
+    const Particle<D>& q = hot(i);
+    EventSlot<D>& e = slot(i);
     double best = never;
     int face = 0;
     for (int k = 0; k < D; ++k) {
+      const Axis& a = axis(k, e.cell[k]);
       const double vk = q.v[k];
-      double dt;
-      int f;
       if (vk > 0.0) {
-        dt = (grid_.upper(e.cell[k], k) - q.x[k]) / vk;
-        f = 2 * k + 1;
+        const double dt = (a.upper - q.x[k]) / vk;
+        if (dt < best) {
+          best = dt;
+          face = 2 * k + 1;
+        }
       } else if (vk < 0.0) {
-        dt = (grid_.lower(e.cell[k], k) - q.x[k]) / vk;
-        f = 2 * k;
-      } else {
-        continue;
-      }
-      if (dt < best) {
-        best = dt;
-        face = f;
+        const double dt = (a.lower - q.x[k]) / vk;
+        if (dt < best) {
+          best = dt;
+          face = 2 * k;
+        }
       }
     }
     // Round-off can leave x a hair beyond the face it is moving towards: cross now.
-    if (best < 0.0) best = 0.0;
-    e.crossing = q.t + best;
+    e.crossing = q.t + (best > 0.0 ? best : 0.0);
     e.crossing_face = static_cast<std::int8_t>(face);
   }
 
   [[nodiscard]] double event_key(std::uint32_t i) const {
-    const EventSlot<D>& e = ev_[i];
+    const EventSlot<D>& e = slot(i);
     double key = std::min(e.collision, e.crossing);
     if constexpr (Thermostat::has_particle_events) key = std::min(key, thermo_.particle_time(i));
     return key;
   }
+  // Files i's (new) event in the calendar: events beyond the horizon and `never` stay out.
   void schedule(std::uint32_t i) {
+    EventSlot<D>& e = slot(i);
+    if (e.calendar_bucket != calendar_absent) queue_.remove(i);
     const double key = event_key(i);
-    if (key <= horizon_) {
-      queue_.update(i, key);
-    } else if (queue_.contains(i)) {
-      queue_.remove(i);
+    if (key <= horizon_ && key < never) {
+      e.time = key;
+      queue_.insert(i);
     }
   }
 
   // Predicts every particle afresh (start, restore, thermostat actions) and rebuilds the calendar.
   void predict_all() {
-    for (std::uint32_t i = 0; i < n_; ++i) {
-      sync(i, now_);
-      predict(i, no_particle);
-    }
+    for (std::uint32_t i = 0; i < n_; ++i) sync(i, now_);
+    predict_all_pairs();
     rebuild_queue();
+  }
+
+  // Offers the collision of i and j at time t to both: each keeps it if it is earlier than its
+  // candidate (ties to the lower partner index, as in a particle-by-particle prediction).
+  void offer(std::uint32_t a, std::uint32_t b, double t) {
+    EventSlot<D>& e = slot(a);
+    if (t < e.collision || (t == e.collision && b < e.partner)) {
+      e.collision = t;
+      e.partner = b;
+      e.partner_count = hot(b).count;
+    }
+  }
+
+  // Predicts every particle (all synced to now_) by visiting each pair of particles in
+  // neighbouring cells once, cell by cell: half the pair checks of predicting particle by
+  // particle, in memory order after a reorder. Used at the start and after every global
+  // thermostat action, where it is the dominant cost of a kick.
+  // With `schedule_all`, the calendar (already reset) receives every particle's event in the
+  // final pass, which touches every particle anyway.
+  void predict_all_pairs(const Vec<D>* remove_velocity = nullptr, bool schedule_all = false) {
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      if (remove_velocity != nullptr)
+        for (int k = 0; k < D; ++k) hot(i).v[k] -= (*remove_velocity)[k];
+      EventSlot<D>& e = slot(i);
+      e.collision = horizon_;
+      e.partner = no_particle;
+      compute_crossing(i);
+    }
+    // Forward half of the neighbour offsets (index 1 = offset 0): lexicographically positive.
+    constexpr int forward = D == 3 ? 13 : 4;
+    std::array<std::array<int, 3>, forward> off{};
+    {
+      int m = 0;
+      for (int oz = (D == 3 ? 0 : 1); oz <= (D == 3 ? 2 : 1); ++oz)
+        for (int oy = 0; oy < 3; ++oy)
+          for (int ox = 0; ox < 3; ++ox) {
+            const int dz = oz - 1, dy = oy - 1, dx = ox - 1;
+            if (dz > 0 || (dz == 0 && dy > 0) || (dz == 0 && dy == 0 && dx > 0)) off[m++] = {ox, oy, oz};
+          }
+    }
+    const std::int32_t nx = grid_.count[0];
+    const std::int32_t rows = static_cast<std::int32_t>(grid_.total() / nx);
+    for (std::int32_t row = 0; row < rows; ++row) {
+      const std::int32_t cy = row % grid_.count[1];
+      const std::int32_t cz = D == 3 ? row / grid_.count[1] : 0;
+      const Axis& ay = axis(1, cy);
+      const Axis* az = D == 3 ? &axis(D - 1, cz) : nullptr;
+      // Occupied cells of this row, found word by word in the bitmap.
+      const std::int32_t first = row * nx, last = first + nx;
+      for (std::int32_t w = first >> 6; w <= (last - 1) >> 6; ++w) {
+        std::uint64_t bits = occupied_[static_cast<std::size_t>(w)];
+        const std::int32_t lo = std::max(first, w << 6), hi = std::min(last, (w + 1) << 6);
+        if (lo > (w << 6)) bits &= ~std::uint64_t{0} << (lo - (w << 6));
+        if (hi < ((w + 1) << 6)) bits &= (std::uint64_t{1} << (hi - (w << 6))) - 1;
+        for (; bits != 0; bits &= bits - 1) {
+          const std::int32_t lin = (w << 6) + std::countr_zero(bits);
+          const Axis& ax = axis(0, lin - first);
+          // The forward neighbour cells that hold particles, and their shifts.
+          std::array<std::int32_t, forward> fcell;
+          std::array<std::uint8_t, forward> fo;
+          int nf = 0;
+          for (int m = 0; m < forward; ++m) {
+            std::int32_t f = ax.lin[off[m][0]] + ay.lin[off[m][1]];
+            if constexpr (D == 3) f += az->lin[off[m][2]];
+            fcell[nf] = f;
+            fo[nf] = static_cast<std::uint8_t>(m);
+            nf += is_occupied(f) ? 1 : 0;
+          }
+          for (std::int32_t is = head_[lin]; is >= 0; is = hot(is).next) {
+            const auto i = static_cast<std::uint32_t>(is);
+            const Particle<D>& pi = hot(i);
+            for (std::int32_t js = pi.next; js >= 0; js = hot(js).next)
+              pair_at_start(i, static_cast<std::uint32_t>(js), pi.x);
+            for (int q = 0; q < nf; ++q) {
+              const auto& o = off[fo[q]];
+              Vec<D> origin;
+              origin[0] = pi.x[0] - ax.shift[o[0]];
+              origin[1] = pi.x[1] - ay.shift[o[1]];
+              if constexpr (D == 3) origin[2] = pi.x[2] - az->shift[o[2]];
+              for (std::int32_t js = head_[fcell[q]]; js >= 0; js = hot(js).next)
+                pair_at_start(i, static_cast<std::uint32_t>(js), origin);
+            }
+          }
+        }
+      }
+    }
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      EventSlot<D>& e = slot(i);
+      if (e.partner == no_particle) e.collision = never;
+      if (schedule_all) {
+        e.calendar_bucket = calendar_absent;
+        schedule(i);
+      }
+    }
+  }
+  // Pair check in predict_all_pairs(): both particles synced to now_; origin as in check_pair.
+  void pair_at_start(std::uint32_t i, std::uint32_t j, const Vec<D>& origin) {
+    const Particle<D>& pi = hot(i);
+    const Particle<D>& pj = hot(j);
+    Vec<D> r, v;
+    for (int k = 0; k < D; ++k) {
+      r[k] = pj.x[k] - origin[k];
+      v[k] = pj.v[k] - pi.v[k];
+    }
+    const double limit = std::max(slot(i).collision, slot(j).collision) - now_;
+    const double dt = contact_time_before<D>(r, v, sigma2_, limit);
+    if (dt == never) return;
+    const double t = now_ + dt;
+    offer(i, j, t);
+    offer(j, i, t);
   }
   void rebuild_queue() {
     // Bucket width ~ 2 / (event rate): the mean time to a particle's next event over N.
@@ -403,6 +605,7 @@ class Engine {
     if (collapse_.event_interval == 0.0 && finite > 0) collapse_.event_interval = sum / static_cast<double>(finite);
     if (measured_rate_ > 0.0) width = 2.0 / measured_rate_;
     queue_.reset(now_, width);
+    for (std::uint32_t i = 0; i < n_; ++i) slot(i).calendar_bucket = calendar_absent;
     for (std::uint32_t i = 0; i < n_; ++i) schedule(i);
   }
   void refresh_horizon_and_repredict() {
@@ -420,10 +623,10 @@ class Engine {
     now_ = t;
     ++ctr_.events;
     ++total_events_;
-    EventSlot<D>& e = ev_[i];
+    EventSlot<D>& e = slot(i);
     if (e.collision <= e.crossing && e.collision == t) {
       const std::uint32_t j = e.partner;
-      if (p_[j].count == e.partner_count) {
+      if (hot(j).count == e.partner_count) {
         collide(i, j);
       } else {
         ++ctr_.invalid_collisions;
@@ -436,8 +639,8 @@ class Engine {
     } else {
       if constexpr (Thermostat::has_particle_events) {
         sync(i, t);
-        thermo_.particle_kick(i, id_[i], p_[i].v, t);
-        ++p_[i].count;
+        thermo_.particle_kick(i, blk_[i].slot.id, hot(i).v, t);
+        ++hot(i).count;
         ++ctr_.particle_kicks;
         predict(i, no_particle);
         schedule(i);
@@ -446,15 +649,15 @@ class Engine {
   }
 
   void collide(std::uint32_t i, std::uint32_t j) {
-    if (collapse_.on_collision(now_, now_ - p_[i].t, now_ - p_[j].t))
+    if (collapse_.on_collision(now_, now_ - hot(i).t, now_ - hot(j).t))
       throw InelasticCollapse(fmt::format(
           "inelastic collapse at t = {}: {} collisions at a single instant (the last between particles {} and {}). "
           "Use the TC model (rule \"tc\") or a larger restitution coefficient.",
-          now_, collapse_.instant_collisions, id_[i], id_[j]));
+          now_, collapse_.instant_collisions, blk_[i].slot.id, blk_[j].slot.id));
     sync(i, now_);
     sync(j, now_);
-    Particle<D>& a = p_[i];
-    Particle<D>& b = p_[j];
+    Particle<D>& a = hot(i);
+    Particle<D>& b = hot(j);
     Vec<D> r, dv;
     for (int k = 0; k < D; ++k) {
       r[k] = box_.minimum_image(a.x[k] - b.x[k], k);
@@ -491,62 +694,107 @@ class Engine {
   }
 
   void notify_collision(std::uint32_t i, std::uint32_t j, const Vec<D>& r, double f, double e, double loss) {
-    CollisionEvent<D> c{now_, i, j, id_[i], id_[j], r, {}, e, loss};
+    CollisionEvent<D> c{now_, i, j, blk_[i].slot.id, blk_[j].slot.id, r, {}, e, loss};
     for (int k = 0; k < D; ++k) c.impulse[k] = -mass_ * f * r[k];
     for (auto* o : collision_observers_) o->on_collision(c);
   }
 
   void cross(std::uint32_t i) {
+    // One specialisation per face, so the axes are compile-time constants.
+    if constexpr (D == 3) {
+      switch (slot(i).crossing_face) {
+        case 0:
+          cross_face<0, false>(i);
+          break;
+        case 1:
+          cross_face<0, true>(i);
+          break;
+        case 2:
+          cross_face<1, false>(i);
+          break;
+        case 3:
+          cross_face<1, true>(i);
+          break;
+        case 4:
+          cross_face<2, false>(i);
+          break;
+        default:
+          cross_face<2, true>(i);
+          break;
+      }
+    } else {
+      switch (slot(i).crossing_face) {
+        case 0:
+          cross_face<0, false>(i);
+          break;
+        case 1:
+          cross_face<0, true>(i);
+          break;
+        case 2:
+          cross_face<1, false>(i);
+          break;
+        default:
+          cross_face<1, true>(i);
+          break;
+      }
+    }
+  }
+
+  template <int K, bool Up>
+  void cross_face(std::uint32_t i) {
+    constexpr int O = Up ? 2 : 0;  // offset index of the neighbour in the direction of motion
     ++ctr_.crossings;
     sync(i, now_);
-    EventSlot<D>& e = ev_[i];
-    const int axis = e.crossing_face >> 1;
-    const int step = (e.crossing_face & 1) ? 1 : -1;
-    cell_remove(i, grid_.linear(e.cell));
-    std::int32_t c = e.cell[axis] + step;
-    if (c == grid_.count[axis]) {
-      c = 0;
-      p_[i].x[axis] -= box_.edge[axis];
-      ++image_[D * i + axis];
-    } else if (c < 0) {
-      c = grid_.count[axis] - 1;
-      p_[i].x[axis] += box_.edge[axis];
-      --image_[D * i + axis];
+    Particle<D>& q = hot(i);
+    EventSlot<D>& e = slot(i);
+    // Move to the next cell along K; wrapping around the box folds the position by one box edge.
+    const Axis& old_k = axis(K, e.cell[K]);
+    cell_remove(i, e.cell_lin);
+    e.cell_lin += old_k.lin[O] - old_k.lin[1];
+    if (old_k.shift[O] != 0.0) {
+      q.x[K] -= old_k.shift[O];
+      image_[i][K] += Up ? 1 : -1;
     }
-    e.cell[axis] = c;
-    cell_insert(i, grid_.linear(e.cell));
-    // The layer of cells adjacent to the new cell and not to the old one: offset `step` along axis.
-    // Keep the candidate found so far (valid or not: a stale one is caught when it pops).
+    e.cell[K] = Up ? (e.cell[K] + 1 == grid_.count[K] ? 0 : e.cell[K] + 1)
+                   : (e.cell[K] == 0 ? grid_.count[K] - 1 : e.cell[K] - 1);
+    cell_insert(i, e.cell_lin);
+    // Scan the layer of cells adjacent to the new cell and not to the old one: offset O along K.
+    // The candidate found so far is kept (valid or not: a stale one is caught when it pops).
     const Candidate before =
         e.partner == no_particle ? Candidate{horizon_, no_particle} : Candidate{e.collision, e.partner};
     Candidate best = before;
-    const Neighbourhood nb = neighbourhood(e.cell);
-    const int fixed = step > 0 ? 2 : 0;
+    const Axis& ak = axis(K, e.cell[K]);
     if constexpr (D == 3) {
-      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-      for (int ou = 0; ou < 3; ++ou)
-        for (int ow = 0; ow < 3; ++ow) {
-          std::array<std::int32_t, 3> cc;
-          Vec<3> sh;
-          cc[axis] = nb.coord[axis][fixed];
-          sh[axis] = nb.shift[axis][fixed];
-          cc[u] = nb.coord[u][ou];
-          sh[u] = nb.shift[u][ou];
-          cc[w] = nb.coord[w][ow];
-          sh[w] = nb.shift[w][ow];
-          scan_cell(i, no_particle, grid_.linear(cc), sh, best);
-        }
+      constexpr int U = K == 0 ? 1 : 0, W = K == 2 ? 1 : 2;
+      const Axis& au = axis(U, e.cell[U]);
+      const Axis& aw = axis(W, e.cell[W]);
+      std::array<std::int32_t, 9> cell;
+      for (int ow = 0; ow < 3; ++ow)
+        for (int ou = 0; ou < 3; ++ou) cell[3 * ow + ou] = ak.lin[O] + aw.lin[ow] + au.lin[ou];
+      scan_cells<9>(
+          i, no_particle, cell,
+          [&](int m) {
+            Vec<3> o;
+            o[K] = q.x[K] - ak.shift[O];
+            o[U] = q.x[U] - au.shift[m % 3];
+            o[W] = q.x[W] - aw.shift[m / 3];
+            return o;
+          },
+          best);
     } else {
-      const int u = 1 - axis;
-      for (int ou = 0; ou < 3; ++ou) {
-        std::array<std::int32_t, 2> cc;
-        Vec<2> sh;
-        cc[axis] = nb.coord[axis][fixed];
-        sh[axis] = nb.shift[axis][fixed];
-        cc[u] = nb.coord[u][ou];
-        sh[u] = nb.shift[u][ou];
-        scan_cell(i, no_particle, grid_.linear(cc), sh, best);
-      }
+      constexpr int U = 1 - K;
+      const Axis& au = axis(U, e.cell[U]);
+      std::array<std::int32_t, 3> cell;
+      for (int ou = 0; ou < 3; ++ou) cell[ou] = ak.lin[O] + au.lin[ou];
+      scan_cells<3>(
+          i, no_particle, cell,
+          [&](int m) {
+            Vec<2> o;
+            o[K] = q.x[K] - ak.shift[O];
+            o[U] = q.x[U] - au.shift[m];
+            return o;
+          },
+          best);
     }
     // Only a strictly better candidate replaces the old one; then its partner's count is recorded
     // afresh. An unchanged candidate keeps the count recorded when it was found.
@@ -556,24 +804,27 @@ class Engine {
   }
 
   void global_action(double t) {
+    const double cpu0 = thread_cpu_seconds();
     now_ = t;
     thermo_.begin_global(t);
     Vec<D> sum{};
+    double sum2 = 0.0;
     for (std::uint32_t i = 0; i < n_; ++i) {
       sync(i, t);
-      Particle<D>& q = p_[i];
-      thermo_.kick(id_[i], q.v);
+      Particle<D>& q = hot(i);
+      thermo_.kick(blk_[i].slot.id, q.v);
       ++q.count;
       for (int k = 0; k < D; ++k) sum[k] += q.v[k];
+      sum2 += norm2<D>(q.v);
     }
-    if (thermo_.removes_centre_of_mass()) {
-      Vec<D> mean;
+    // The centre-of-mass velocity is removed in the first pass of the prediction that follows,
+    // which reads every particle anyway.
+    Vec<D> mean{};
+    if (thermo_.removes_centre_of_mass())
       for (int k = 0; k < D; ++k) mean[k] = sum[k] / static_cast<double>(n_);
-      for (auto& q : p_)
-        for (int k = 0; k < D; ++k) q.v[k] -= mean[k];
-    }
     thermo_.end_global();
     ++ctr_.global_actions;
+    const double cpu1 = thread_cpu_seconds();
     if constexpr (Thermostat::global_action_changes_all) horizon_ = thermo_.next_global_time();
     // Calendar width from the rate of the last step.
     const double span = t - last_global_time_;
@@ -581,16 +832,34 @@ class Engine {
       measured_rate_ = static_cast<double>(total_events_ - events_at_last_global_) / span;
     last_global_time_ = t;
     events_at_last_global_ = total_events_;
-    predict_all();
+    // The prediction pass visits neighbouring cells in memory order; it stays cache-friendly only
+    // while particles are near their sorted position, so re-sort once they have moved about half a
+    // cell (at the rms speed) since the last sort.
+    const double v_rms = std::sqrt(sum2 / static_cast<double>(n_));
+    const double min_edge = *std::min_element(grid_.edge.begin(), grid_.edge.end());
+    if ((t - last_reorder_time_) * v_rms >= 0.5 * min_edge) reorder(false);
+    // The calendar is empty here (every event up to the horizon has been processed) unless the
+    // thermostat leaves some particles alone; it is rebuilt in the prediction's last pass.
+    queue_.reset(now_, measured_rate_ > 0.0 ? 2.0 / measured_rate_ : queue_.bucket_width());
+    predict_all_pairs(&mean, true);
+    ++timing_.global_actions;
+    timing_.kick_seconds += cpu1 - cpu0;
+    timing_.predict_seconds += thread_cpu_seconds() - cpu1;
   }
 
-  void reorder();
+  // Sorts the particle arrays by cell (counting sort, stable within a cell) for memory locality.
+  void reorder(bool rebuild_calendar = true);
 
   // --- marks (stop conditions, observer samples, thermostat actions) ----------------------------
   [[nodiscard]] std::uint64_t collisions_for_tau(double tau) const {
     if (!(tau < never)) return std::numeric_limits<std::uint64_t>::max();
     if (!(tau > 0.0)) return 0;
-    return static_cast<std::uint64_t>(std::ceil(tau * static_cast<double>(n_) / 2.0));
+    // The smallest C with 2 C / N >= tau as the view computes it, exactly in floating point.
+    const double n = static_cast<double>(n_);
+    auto c = static_cast<std::uint64_t>(std::ceil(tau * n / 2.0));
+    while (c > 0 && 2.0 * static_cast<double>(c - 1) / n >= tau) --c;
+    while (2.0 * static_cast<double>(c) / n < tau) ++c;
+    return c;
   }
   void refresh_marks() {
     time_mark_ = stop_.time;
@@ -615,12 +884,20 @@ class Engine {
   double sigma_ = 1.0, sigma2_ = 1.0, mass_ = 1.0;
   std::size_t n_ = 0;
   CellGrid<D> grid_{};
-  std::vector<Particle<D>> p_;
-  std::vector<EventSlot<D>> ev_;
-  std::vector<std::uint32_t> id_;
-  std::vector<std::int32_t> image_;
-  std::vector<std::int32_t> head_;
-  CalendarQueue queue_;
+  std::array<std::int32_t, D> stride_{};  // linear-index stride of each axis
+  std::array<std::vector<Axis>, D> axis_table_;
+  BlockArray<D> blk_;
+  HugeVector<std::int32_t> head_;
+  HugeVector<std::uint64_t> occupied_;
+  // Calendar links live in the particle blocks.
+  struct BlockLinks {
+    ParticleBlock<D>* b = nullptr;
+    [[nodiscard]] double time(std::uint32_t i) const { return b[i].slot.time; }
+    std::int32_t& next(std::uint32_t i) { return b[i].slot.calendar_next; }
+    std::int32_t& bucket(std::uint32_t i) { return b[i].slot.calendar_bucket; }
+  };
+  std::vector<std::array<std::int32_t, D>> image_;  // periodic images crossed, for unwrapped positions
+  Calendar<BlockLinks> queue_;
   Rule rule_;
   Thermostat thermo_;
   EngineOptions options_;
@@ -630,12 +907,14 @@ class Engine {
   Counters ctr_;
   std::uint64_t total_events_ = 0;  // never reset: schedules reorders
   std::uint64_t next_reorder_ = 0;
+  double last_reorder_time_ = 0.0;
   std::uint64_t next_overlap_check_ = 0;
   CollapseDetector collapse_;
   double measured_rate_ = 0.0;
   double last_global_time_ = 0.0;
   std::uint64_t events_at_last_global_ = 0;
 
+  GlobalActionTiming timing_{};
   std::vector<Observer<D>*> observers_;
   std::vector<Observer<D>*> collision_observers_;
   StopCondition stop_{};

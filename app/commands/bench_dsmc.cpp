@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "app/commands/commands.hpp"
+#include "app/commands/bench_dsmc.hpp"
 #include "md/dsmc/instances.hpp"
 #include "md/init/velocities.hpp"
 #include "theory/collision_frequency.hpp"

@@ -104,7 +104,8 @@ TEST(ConfigErrors, MissingRequiredKeys) {
                       "production needs an end: give at least one of production.tau_max, production.t_max and "
                       "production.collisions_max");
   expect_single_error({"production.rule=tc"}, "production.t_c is required when `production.rule` = \"tc\"");
-  expect_single_error({"thermostat.kind=white_noise"},
+  // Without a steady state (r = 1) there is no default kick interval.
+  expect_single_error({"thermostat.kind=white_noise", "production.r=1"},
                       "thermostat.dt is required when `thermostat.kind` is not \"none\"");
 }
 
