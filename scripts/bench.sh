@@ -33,6 +33,9 @@ for phi in 0.1 0.3 0.5; do
 done
 # The white-noise thermostat at the paper's parameters.
 run thermostat --N 500000 --n 0.02 --r 0.8 --A 0.001 --tau 3 --seed 1
+# DSMC of the homogeneous Boltzmann equation (no geometry): both kernels.
+run dsmc --N 100000 --r 0.9 --kernel hard-sphere --tau 20
+run dsmc --N 100000 --r 0.9 --kernel maxwell --tau 20
 
 "$py" - "$lines" "$out/engine.json" <<'PY'
 import json, sys
@@ -51,5 +54,8 @@ for j in rows:
               f" prediction after kick {j['predict_after_kick_ns_per_particle']:.1f} ns/particle")
         print(f"  heated {j['collisions_per_s_heated']:.0f} coll/s, free {j['collisions_per_s_free']:.0f} coll/s,"
               f" heated/free cost {j['heated_over_free_cost']:.2f}")
+for j in rows:
+    if j["benchmark"] == "dsmc":
+        print(f"dsmc {j['kernel']:<12} d={j['d']} N={j['N']} r={j['r']}: {j['collisions_per_s']:.3g} coll/s (CPU), {j['ns_per_collision']:.1f} ns/coll")
 print(f"\nwritten: {sys.argv[2]}")
 PY

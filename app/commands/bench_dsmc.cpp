@@ -1,9 +1,8 @@
 // `haff bench dsmc`: end-to-end throughput of the homogeneous DSMC solver (md/dsmc/).
 // Maxwellian velocities at T0 = 1, a short elastic relaxation (not timed), then free cooling for
-// --tau collisions per particle, timed; prints collisions per CPU second of the timed part.
-#include <sys/resource.h>
-#include <time.h>
-
+// --tau collisions per particle, timed; prints collisions per CPU second of the timed part (CPU
+// time: on a shared machine wall time also counts the time other jobs hold the core, so
+// throughput is quoted per CPU second, as the engine's anchors are).
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -13,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands/bench_dsmc.hpp"
+#include "app/commands/process_stats.hpp"
 #include "md/dsmc/instances.hpp"
 #include "md/init/velocities.hpp"
 #include "theory/collision_frequency.hpp"
@@ -34,20 +34,6 @@ struct BenchDsmcOptions {
   bool json = false;
 };
 
-// CPU time of this process: on a shared machine wall time also counts the time other jobs hold
-// the core, so throughput is quoted per CPU second (the engine's anchors are too).
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-long long peak_rss_bytes() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<long long>(u.ru_maxrss) * 1024;  // Linux reports kilobytes
-}
-
 template <int D, class Kernel>
 nlohmann::json run_bench(const BenchDsmcOptions& o) {
   namespace th = haff::theory;
@@ -67,13 +53,14 @@ nlohmann::json run_bench(const BenchDsmcOptions& o) {
   sim.set_restitution(o.r);
   const auto candidates0 = sim.scheme_stats().candidates;
   const auto start = std::chrono::steady_clock::now();
-  const double cpu_start = cpu_seconds();
+  const double cpu_start = process_cpu_seconds();
   sim.run(md::StopCondition::at_tau(o.tau));
-  const double cpu = cpu_seconds() - cpu_start;
+  const double cpu = process_cpu_seconds() - cpu_start;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto candidates = sim.scheme_stats().candidates - candidates0;
   const auto collisions = sim.counters().collisions;
-  return {{"solver", "dsmc"},
+  return {{"benchmark", "dsmc"},
+          {"solver", "dsmc"},
           {"kernel", Kernel::name},
           {"d", D},
           {"N", o.N},

@@ -256,7 +256,10 @@ class Simulation {
     } else {
       rate_ = rate_constant_;
     }
-    if (!(rate_ > 0.0)) rate_ = std::numeric_limits<double>::min();  // all particles at rest: no collision
+    // All particles at rest (or a cooled-out gas): no candidate ever comes; the clock only
+    // reaches time marks.
+    at_rest_ = !(rate_ > 0.0);
+    if (at_rest_) rate_ = std::numeric_limits<double>::min();
     set_threshold();
   }
   void restart_clock_at(double t) {
@@ -287,6 +290,10 @@ class Simulation {
   // so that stopping never changes the trajectory.
   bool next_candidate(StopReason& reason) {
     for (;;) {
+      if (at_rest_ && !(time_mark_ < never)) {
+        reason = StopReason::no_more_events;
+        return true;
+      }
       if (!pending_beyond_mark_) product_ *= rng_.uniform_open();
       if (product_ >= threshold_) {
         pending_beyond_mark_ = false;
@@ -367,6 +374,7 @@ class Simulation {
   double threshold_ = 0.0;  // exp(-rate_ (time_mark_ - t_base_))
   double now_ = 0.0;
   bool pending_beyond_mark_ = false;  // product_ holds a drawn candidate not yet tested
+  bool at_rest_ = false;              // the candidate rate is zero
 
   // Hard spheres: the two-part majorant and the constants of its acceptance tests.
   SpeedSplitMajorant majorant_;

@@ -5,9 +5,11 @@
 // layout so that every observer written for the engine runs unchanged. The copy is one pass over
 // N particles per sample, small next to the N/2 collisions of one unit of tau.
 //
-// This is the only place that knows the engine's particle layout: when md/particles.hpp changes
-// (e.g. to ParticleBlock<D> records), only this file follows.
+// This is the only place that knows the engine's particle layout (md/particles.hpp: one
+// ParticleBlock<D> per particle, its identity in the event slot, image counts beside): when that
+// layout changes, only this file follows.
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -31,14 +33,13 @@ class ViewBuffer {
   template <class VelocityOf>
   View<D> fill(VelocityOf velocity_of, const Vec<D>* positions, const double* local_times, std::size_t n,
                const Box<D>& box, double sigma, double mass, double time, const Counters& counters) {
-    if (particles_.size() != n) {
-      particles_.assign(n, Particle<D>{});
-      ids_.resize(n);
-      images_.assign(n * D, 0);
-      for (std::size_t i = 0; i < n; ++i) ids_[i] = static_cast<std::uint32_t>(i);
+    if (blocks_.size() != n) {
+      blocks_.assign(n, ParticleBlock<D>{});
+      images_.assign(n, std::array<std::int32_t, D>{});
+      for (std::size_t i = 0; i < n; ++i) blocks_[i].slot.id = static_cast<std::uint32_t>(i);
     }
     for (std::size_t i = 0; i < n; ++i) {
-      Particle<D>& p = particles_[i];
+      Particle<D>& p = blocks_[i].hot;
       p.v = velocity_of(i);
       p.t = time;  // the view adds v (time - t) = 0 to the stored position
       if (positions != nullptr) {
@@ -49,17 +50,16 @@ class ViewBuffer {
           double x = unfolded - image * L;
           if (x >= L) x = 0.0;  // round-off at the upper face
           p.x[k] = x;
-          images_[D * i + k] = static_cast<std::int32_t>(image);
+          images_[i][k] = static_cast<std::int32_t>(image);
         }
       }
     }
-    return View<D>(particles_.data(), ids_.data(), images_.data(), n, box, sigma, mass, time, counters);
+    return View<D>(blocks_.data(), images_.data(), n, box, sigma, mass, time, counters);
   }
 
  private:
-  std::vector<Particle<D>> particles_;
-  std::vector<std::uint32_t> ids_;
-  std::vector<std::int32_t> images_;
+  std::vector<ParticleBlock<D>> blocks_;
+  std::vector<std::array<std::int32_t, D>> images_;
 };
 
 }  // namespace haff::md::dsmc

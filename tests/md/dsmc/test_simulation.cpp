@@ -361,6 +361,17 @@ TEST(Simulation, TrackedPositionsFollowFreeFlights) {
   for (double s : sum) EXPECT_NEAR(s / static_cast<double>(n), 0.0, 1e-9 * std::sqrt(msd));
 }
 
+// A gas at rest has no collisions: a run to a tau returns at once instead of waiting for ever, and
+// a time stop is still reached.
+TEST(Simulation, GasAtRestReportsNoMoreEvents) {
+  std::vector<Vec<3>> v(100, Vec<3>{});
+  Simulation<3, HardSphereKernel<3>> sim(v, params());
+  EXPECT_EQ(sim.run(StopCondition::at_tau(1)).reason, StopReason::no_more_events);
+  EXPECT_EQ(sim.run(StopCondition::at_time(5.0)).reason, StopReason::time);
+  EXPECT_EQ(sim.time(), 5.0);
+  EXPECT_EQ(sim.counters().collisions, 0u);
+}
+
 // --- bad input ------------------------------------------------------------------------------------
 
 template <class F>
