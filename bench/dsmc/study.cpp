@@ -5,8 +5,9 @@
 //       the white-noise steady state (kick interval dt in mean free times): Ts/Ts_theory, a2, a3
 //   haff-dsmc-study vacf --d 3 [--r 1]
 //       the velocity autocorrelation from many waiting times: local decay rates, its integral
-// bench/dsmc/study_table.sh runs the set of docs/dsmc.md. The thermostats are the test-only ones
-// of tests/md/dsmc/test_thermostats.hpp until md/thermostats/white_noise*.hpp exist.
+// bench/dsmc/study_table.sh runs the set of docs/dsmc.md. Thermostats and the velocity
+// autocorrelation are the engine's (md/thermostats/, md/observers/); a3 needs <c^6>, which only
+// the study's SonineObserver measures.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -19,10 +20,13 @@
 
 #include "md/dsmc/simulation.hpp"
 #include "md/init/velocities.hpp"
+#include "md/observers/schedule.hpp"
+#include "md/observers/velocity_autocorrelation.hpp"
+#include "md/run/plan.hpp"
 #include "md/stats/blocking.hpp"
 #include "md/stats/running.hpp"
-#include "tests/md/dsmc/test_observers.hpp"
-#include "tests/md/dsmc/test_thermostats.hpp"
+#include "md/thermostats/white_noise.hpp"
+#include "md/thermostats/white_noise_poisson.hpp"
 #include "theory/collision_frequency.hpp"
 #include "theory/second_sonine.hpp"
 #include "theory/sonine.hpp"
@@ -131,19 +135,20 @@ nlohmann::json hcs(const Options& o) {
           {"a3_second_sonine", s2.a3}};
 }
 
-template <int D, class Thermostat>
-nlohmann::json wn_with(const Options& o, Thermostat thermo) {
+template <int D, template <int> class Thermostat>
+nlohmann::json wn_with(const Options& o) {
   const th::Gas gas{D, o.n, 1.0, 1.0};
   const double a2_vne = th::a2_linear(D, o.r, th::SonineState::white_noise);
   // A such that the first-Sonine Ts is 1.
   const double H = (1.0 - o.r * o.r) / D * (1.0 + 3.0 * a2_vne / 16.0) * th::collision_frequency_unit_temperature(gas);
-  thermo.A = 12.0 * H / (1.0 - 1.0 / static_cast<double>(o.N));
-  thermo.noise = o.noise == "gaussian" ? dsmc::testing::Noise::gaussian : dsmc::testing::Noise::uniform;
-  thermo.seed = static_cast<std::uint64_t>(o.seed);
+  WhiteNoiseParameters kicks;
+  kicks.A = 12.0 * H / (1.0 - 1.0 / static_cast<double>(o.N));
+  kicks.noise = parse_noise_distribution(o.noise, "--noise");
+  kicks.seed = static_cast<std::uint64_t>(o.seed);
   const th::SteadyState ss =
-      th::steady_state(gas, o.r, th::WhiteNoiseHeating{thermo.A, 1.0 / 12.0, static_cast<long long>(o.N)});
-  thermo.dt = o.dt * ss.mean_free_time;
-  auto sim = make<D>(o, thermo);
+      th::steady_state(gas, o.r, th::WhiteNoiseHeating{kicks.A, 1.0 / 12.0, static_cast<long long>(o.N)});
+  kicks.dt = o.dt * ss.mean_free_time;
+  auto sim = make<D>(o, Thermostat<D>(kicks));
   sim.start_thermostat();
   sim.run(StopCondition::at_tau(o.tau_relax));
   sim.reset_clock();
@@ -175,8 +180,8 @@ nlohmann::json wn_with(const Options& o, Thermostat thermo) {
 
 template <int D>
 nlohmann::json wn(const Options& o) {
-  if (o.kick == "poisson") return wn_with<D>(o, dsmc::testing::PoissonKicks<D>{});
-  return wn_with<D>(o, dsmc::testing::GlobalKicks<D>{});
+  if (o.kick == "poisson") return wn_with<D, WhiteNoisePoisson>(o);
+  return wn_with<D, WhiteNoise>(o);
 }
 
 // Velocity autocorrelation from `waits` waiting times 12 collisions apart (in a cooling gas the
@@ -193,19 +198,24 @@ nlohmann::json vacf(const Options& o) {
   for (int k = 1; k <= 120; ++k) lags.push_back(0.1 * k);
   std::vector<stats::RunningStats> C(lags.size());
   stats::RunningStats integral;
+  const auto N = static_cast<std::int64_t>(o.N);
   for (int w = 0; w < o.waits; ++w) {
-    dsmc::testing::AutocorrelationObserver<D> obs(12.0 * w, lags);
+    const double tw = 12.0 * w;
+    VelocityAutocorrelationRecorder<D> obs(Clock::tau, {tw}, lags);
     sim.clear_observers();
     sim.add_observer(obs);
     sim.run(StopCondition::at_tau(12.0 * (w + 1)));
-    const auto& s = obs.samples();
     double area = 0, prev_lag = 0, prev = 1;
     for (std::size_t k = 0; k < lags.size(); ++k) {
-      const double c = s[k + 1].value / s[0].value;
+      const double c = obs.at(0, k)[1];  // Cbar = C(w, w + lag) / C(w, w)
+      // The exact lag, 2 (C(w + lag) - C(w)) / N in collisions.
+      const double lag = 2.0 *
+                         static_cast<double>(run::collisions_at_tau(tw + lags[k], N) - run::collisions_at_tau(tw, N)) /
+                         static_cast<double>(N);
       C[k].add(c);
-      area += 0.5 * (c + prev) * (s[k + 1].lag - prev_lag);
+      area += 0.5 * (c + prev) * (lag - prev_lag);
       prev = c;
-      prev_lag = s[k + 1].lag;
+      prev_lag = lag;
     }
     integral.add(area);
   }

@@ -5,12 +5,28 @@
 // the kurtosis (second Sonine) coefficient, zero for a Maxwellian [T. P. C. van Noije and
 // M. H. Ernst, Granular Matter 1, 57 (1998), Eq. (7)].
 
+#include <array>
 #include <vector>
 
 #include "md/observers/centre_of_mass.hpp"
 #include "md/observers/one_time_recorder.hpp"
 
 namespace haff::md {
+
+// {<c^2>, <c^4>, a2} of the state a view shows (what one sample of the recorder holds).
+template <int D>
+[[nodiscard]] std::array<double, 3> velocity_moments(const View<D>& view) {
+  const Vec<D> V = mean_velocity(view);
+  double s2 = 0.0, s4 = 0.0;
+  for (std::size_t i = 0; i < view.size(); ++i) {
+    const double c2 = norm2<D>(relative_velocity(view, i, V));
+    s2 += c2;
+    s4 += c2 * c2;
+  }
+  const double n = static_cast<double>(view.size());
+  const double m2 = s2 / n, m4 = s4 / n;
+  return {m2, m4, static_cast<double>(D) / (D + 2.0) * m4 / (m2 * m2) - 1.0};
+}
 
 template <int D>
 class VelocityMomentsRecorder final : public OneTimeRecorder<D> {
@@ -21,18 +37,8 @@ class VelocityMomentsRecorder final : public OneTimeRecorder<D> {
 
  protected:
   void measure(const View<D>& view, double* out) override {
-    const Vec<D> V = mean_velocity(view);
-    double s2 = 0.0, s4 = 0.0;
-    for (std::size_t i = 0; i < view.size(); ++i) {
-      const double c2 = norm2<D>(relative_velocity(view, i, V));
-      s2 += c2;
-      s4 += c2 * c2;
-    }
-    const double n = static_cast<double>(view.size());
-    const double m2 = s2 / n, m4 = s4 / n;
-    out[0] = m2;
-    out[1] = m4;
-    out[2] = static_cast<double>(D) / (D + 2.0) * m4 / (m2 * m2) - 1.0;
+    const auto m = velocity_moments(view);
+    for (std::size_t k = 0; k < values; ++k) out[k] = m[k];
   }
 };
 

@@ -13,9 +13,12 @@
 
 #include "md/dsmc/instances.hpp"
 #include "md/init/velocities.hpp"
+#include "md/observers/schedule.hpp"
+#include "md/observers/velocity_autocorrelation.hpp"
+#include "md/observers/velocity_moments.hpp"
+#include "md/run/plan.hpp"
 #include "md/stats/blocking.hpp"
 #include "md/stats/running.hpp"
-#include "test_observers.hpp"
 #include "theory/collision_frequency.hpp"
 #include "theory/second_sonine.hpp"
 #include "theory/sonine.hpp"
@@ -127,10 +130,10 @@ void check_relaxation() {
   auto sim = gas<D>(N, 0.05, 1.0, 41, VelocityDistribution::uniform);
   const double T = sim.view().temperature();
   EXPECT_LT(ks_gaussian<D>(sim.view(), T), 1e-10);
-  const double a2_start = testing::moments_of<D>(sim.view()).a2;
+  const double a2_start = velocity_moments<D>(sim.view())[2];
   sim.run(StopCondition::at_tau(10));
   const double p = ks_gaussian<D>(sim.view(), T);
-  const double a2 = testing::moments_of<D>(sim.view()).a2;
+  const double a2 = velocity_moments<D>(sim.view())[2];
   const double se = std::sqrt(8.0 / (D * (D + 2.0)) / static_cast<double>(N));
   std::printf("d = %d: KS p-value after tau = 10: %.4f; a2 %.4f -> %.5f (+- %.4f)\n", D, p, a2_start, a2, se);
   EXPECT_GT(p, 0.01);
@@ -159,14 +162,19 @@ CoolingMeasurement measure_cooling(double r, std::size_t N, double tau_relax, do
   sim.reset_clock();
   const double tau_sample = 1.0;
   const auto points = static_cast<std::size_t>(tau_span / tau_sample);
-  testing::MomentObserver<D> obs(SampleSchedule::linear(Clock::tau, 0.0, tau_sample, points));
+  const auto grid = SampleSchedule::linear(Clock::tau, 0.0, tau_sample, points).points();
+  VelocityMomentsRecorder<D> obs(Clock::tau, grid);
   sim.add_observer(obs);
   sim.run(StopCondition::at_tau(tau_span));
   std::vector<double> a2, rate;
-  const auto& s = obs.samples();
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    a2.push_back(s[k].a2);
-    if (k > 0) rate.push_back(std::log(s[k - 1].T / s[k].T) / (s[k].tau - s[k - 1].tau));
+  // The exact tau of each sample, 2 C / N with C = ceil(tau N / 2) (md/observers/observer.hpp).
+  auto exact_tau = [&](std::size_t k) {
+    return 2.0 * static_cast<double>(run::collisions_at_tau(grid[k], static_cast<std::int64_t>(N))) /
+           static_cast<double>(N);
+  };
+  for (std::size_t k = 0; k < obs.samples_taken(); ++k) {
+    a2.push_back(obs.at(k)[2]);
+    if (k > 0) rate.push_back(std::log(obs.at(k - 1)[0] / obs.at(k)[0]) / (exact_tau(k) - exact_tau(k - 1)));
   }
   const auto ba = stats::blocking_analysis(a2);
   const auto br = stats::blocking_analysis(rate);
@@ -234,16 +242,23 @@ void check_autocorrelation(std::uint64_t seed) {
   const std::vector<double> lags{0.1, 0.5, 1.0, 2.0, 3.0};
   std::vector<RunningStats> lnC(lags.size());
   RunningStats initial, later, slowdown;
+  // The exact lag of each sample, 2 (C(w + lag) - C(w)) / N (md/observers/observer.hpp).
+  auto exact_lag = [&](double w, double lag) {
+    const auto n = static_cast<std::int64_t>(N);
+    return 2.0 * static_cast<double>(run::collisions_at_tau(w + lag, n) - run::collisions_at_tau(w, n)) /
+           static_cast<double>(N);
+  };
   for (int w = 0; w < 40; ++w) {
-    testing::AutocorrelationObserver<D> obs(10.0 * w, lags);
+    const double tw = 10.0 * w;
+    VelocityAutocorrelationRecorder<D> obs(Clock::tau, {tw}, lags);
     sim.clear_observers();
     sim.add_observer(obs);
-    sim.run(StopCondition::at_tau(10.0 * w + lags.back()));
-    const auto& s = obs.samples();
-    const double c0 = s[0].value;
-    for (std::size_t k = 0; k < lags.size(); ++k) lnC[k].add(std::log(s[k + 1].value / c0));
-    const double g0 = -std::log(s[1].value / c0) / s[1].lag;
-    const double g1 = -std::log(s[5].value / s[3].value) / (s[5].lag - s[3].lag);
+    sim.run(StopCondition::at_tau(tw + lags.back()));
+    // Cbar = C(w, w + lag) / C(w, w), the normalised series.
+    auto cbar = [&](std::size_t k) { return obs.at(0, k)[1]; };
+    for (std::size_t k = 0; k < lags.size(); ++k) lnC[k].add(std::log(cbar(k)));
+    const double g0 = -std::log(cbar(0)) / exact_lag(tw, lags[0]);
+    const double g1 = -std::log(cbar(4) / cbar(2)) / (exact_lag(tw, lags[4]) - exact_lag(tw, lags[2]));
     initial.add(g0);
     later.add(g1);
     slowdown.add(g0 - g1);

@@ -1,5 +1,5 @@
-// The white-noise-heated gas in DSMC, driven by the test thermostats of test_thermostats.hpp
-// through the engine's thermostat interface: the energy input, the steady temperature Ts and a2
+// The white-noise-heated gas in DSMC, driven by the engine's thermostats
+// (md/thermostats/white_noise.hpp, white_noise_poisson.hpp): the energy input, the steady temperature Ts and a2
 // of the steady state against kinetic theory.
 //
 // Finite kick interval. The kicks are discrete: each adds an increment delta (per component
@@ -19,10 +19,12 @@
 
 #include "md/dsmc/simulation.hpp"
 #include "md/init/velocities.hpp"
+#include "md/observers/schedule.hpp"
+#include "md/observers/velocity_moments.hpp"
 #include "md/stats/blocking.hpp"
 #include "md/stats/running.hpp"
-#include "test_observers.hpp"
-#include "test_thermostats.hpp"
+#include "md/thermostats/white_noise.hpp"
+#include "md/thermostats/white_noise_poisson.hpp"
 #include "theory/collision_frequency.hpp"
 #include "theory/heating.hpp"
 #include "theory/second_sonine.hpp"
@@ -35,16 +37,13 @@ namespace {
 
 namespace th = haff::theory;
 using stats::RunningStats;
-using testing::GlobalKicks;
-using testing::Noise;
-using testing::PoissonKicks;
 
 // kappa of the fourth moment of the kick (see the file comment).
-double kick_kurtosis_factor(int d, Noise noise) {
-  return noise == Noise::gaussian ? 1.0 : (d + 0.8) / (d + 2.0);
+double kick_kurtosis_factor(int d, NoiseDistribution noise) {
+  return noise == NoiseDistribution::gaussian ? 1.0 : (d + 0.8) / (d + 2.0);
 }
 // First-Sonine shift of a2 from a kick interval dt at temperature T (see the file comment).
-double a2_shift_from_dt(int d, double r, double A, double dt, double T, Noise noise) {
+double a2_shift_from_dt(int d, double r, double A, double dt, double T, NoiseDistribution noise) {
   const auto m = th::collision_moment_coefficients(d, r);
   const double delta = kick_kurtosis_factor(d, noise) * A * (1.0 / 12.0) * dt / (2.0 * T);
   return (d + 2.0) * m.mu2[0] * delta / (m.mu4[1] - (d + 2.0) * m.mu2[1]);
@@ -57,21 +56,22 @@ double a2_shift_from_dt(int d, double r, double A, double dt, double T, Noise no
 // fraction 1/N is carried by the centre of mass (removed by the global kicks, subtracted from T by
 // the centre-of-mass frame of the Poisson kicks). Per realisation (T(t) - T0)/(H t) has mean 1;
 // the tolerance is 4 standard errors over 100 realisations (T rises by 0.4 over the run).
-template <class Thermostat>
-void check_energy_input(Thermostat th, const char* label) {
+template <template <int> class Thermostat>
+void check_energy_input(WhiteNoiseParameters kicks, const char* label) {
   constexpr int D = 3;
   const std::size_t N = 500;
   const double t_end = 500.0;
-  const double H = th::heating_rate(th::WhiteNoiseHeating{th.A, 1.0 / 12.0, static_cast<long long>(N)});
+  const double H = th::heating_rate(th::WhiteNoiseHeating{kicks.A, 1.0 / 12.0, static_cast<long long>(N)});
   RunningStats ratio;
   for (int k = 0; k < 100; ++k) {
     Parameters p;
     p.restitution = 1.0;
     p.seed = 9;
     p.realisation = static_cast<std::uint64_t>(k);
-    th.realisation = static_cast<std::uint32_t>(k);
-    Simulation<D, HardSphereKernel<D>, Thermostat> sim(
-        draw_velocities<D>(N, VelocityDistribution::gaussian, 1.0, 1.0, 5, static_cast<std::uint64_t>(k)), p, th);
+    kicks.realisation = static_cast<std::uint32_t>(k);
+    Simulation<D, HardSphereKernel<D>, Thermostat<D>> sim(
+        draw_velocities<D>(N, VelocityDistribution::gaussian, 1.0, 1.0, 5, static_cast<std::uint64_t>(k)), p,
+        Thermostat<D>(kicks));
     sim.start_thermostat();
     sim.run(StopCondition::at_time(t_end));
     ratio.add((sim.view().temperature() - 1.0) / (H * t_end));
@@ -82,14 +82,11 @@ void check_energy_input(Thermostat th, const char* label) {
 
 TEST(Heated, EnergyInputIsTheHeatingRate) {
   // The energy input does not depend on dt: a few kicks per particle and unit time suffice.
-  GlobalKicks<3> g;
-  g.A = 0.01;
-  g.dt = 2.5;
-  check_energy_input(g, "global kicks");
-  PoissonKicks<3> p;
-  p.A = 0.01;
-  p.dt = 2.5;
-  check_energy_input(p, "Poisson kicks");
+  WhiteNoiseParameters kicks;
+  kicks.A = 0.01;
+  kicks.dt = 2.5;
+  check_energy_input<WhiteNoise>(kicks, "global kicks");
+  check_energy_input<WhiteNoisePoisson>(kicks, "Poisson kicks");
 }
 
 // --- the steady state ---------------------------------------------------------------------------
@@ -108,8 +105,8 @@ TEST(Heated, EnergyInputIsTheHeatingRate) {
 // plus the whole dt shift: measured over dt = 0.01-0.2 mean free times (docs/dsmc.md) the shift
 // of the Poisson kicks is about 0.6 times the estimate, and that of the global kicks, whose
 // temperature saw-tooths, is smaller still and of the other sign.
-template <class Thermostat>
-void check_steady_state(Thermostat thermo, double dt_over_mean_free_time, const char* label) {
+template <template <int> class Thermostat>
+void check_steady_state(NoiseDistribution noise, double dt_over_mean_free_time, const char* label) {
   constexpr int D = 3;
   const double r = 0.8, n = 0.02;
   const std::size_t N = 5000;
@@ -118,31 +115,35 @@ void check_steady_state(Thermostat thermo, double dt_over_mean_free_time, const 
   const double a2_second = th::second_sonine(D, r, th::SonineState::white_noise).a2;
   // Heating for Ts = 1: H = (eps/d)(1 + 3a2/16) omega_M(1).
   const double H = (1.0 - r * r) / D * (1.0 + 3.0 * a2_vne / 16.0) * th::collision_frequency_unit_temperature(gas);
-  thermo.A = 12.0 * H / (1.0 - 1.0 / static_cast<double>(N));
+  WhiteNoiseParameters kicks;
+  kicks.noise = noise;
+  kicks.seed = 1;
+  kicks.A = 12.0 * H / (1.0 - 1.0 / static_cast<double>(N));
   const th::SteadyState ss =
-      th::steady_state(gas, r, th::WhiteNoiseHeating{thermo.A, 1.0 / 12.0, static_cast<long long>(N)});
-  thermo.dt = dt_over_mean_free_time * ss.mean_free_time;
+      th::steady_state(gas, r, th::WhiteNoiseHeating{kicks.A, 1.0 / 12.0, static_cast<long long>(N)});
+  kicks.dt = dt_over_mean_free_time * ss.mean_free_time;
   Parameters p;
   p.number_density = n;
   p.chi = th::contact_value(gas);
   p.restitution = r;
   p.seed = 77;
-  Simulation<D, HardSphereKernel<D>, Thermostat> sim(
-      draw_velocities<D>(N, VelocityDistribution::gaussian, 1.0, 1.0, 3, 0), p, thermo);
+  Simulation<D, HardSphereKernel<D>, Thermostat<D>> sim(
+      draw_velocities<D>(N, VelocityDistribution::gaussian, 1.0, 1.0, 3, 0), p, Thermostat<D>(kicks));
   sim.start_thermostat();
   sim.run(StopCondition::at_tau(20));
   sim.reset_clock();
-  testing::MomentObserver<D> obs(SampleSchedule::linear(Clock::tau, 0.0, 1.0, 400));
+  VelocityMomentsRecorder<D> obs(Clock::tau, SampleSchedule::linear(Clock::tau, 0.0, 1.0, 400).points());
   sim.add_observer(obs);
   sim.run(StopCondition::at_tau(400));
+  ASSERT_EQ(obs.samples_taken(), obs.points().size());
   std::vector<double> T, a2;
-  for (const auto& s : obs.samples()) {
-    T.push_back(s.T);
-    a2.push_back(s.a2);
+  for (std::size_t k = 0; k < obs.samples_taken(); ++k) {
+    T.push_back(obs.at(k)[0] / D);  // T = m <c^2> / d, m = 1
+    a2.push_back(obs.at(k)[2]);
   }
   const auto bT = stats::blocking_analysis(T);
   const auto ba = stats::blocking_analysis(a2);
-  const double shift = a2_shift_from_dt(D, r, thermo.A, thermo.dt, ss.Ts, thermo.noise);
+  const double shift = a2_shift_from_dt(D, r, kicks.A, kicks.dt, ss.Ts, kicks.noise);
   const double a2_model_error = 2.0 * std::abs(a2_second - a2_vne) + std::abs(shift);
   const double Ts_model_error = ss.Ts * (2.0 * std::abs(a2_second - a2_vne) / 8.0 + 1e-5);
   std::printf(
@@ -154,14 +155,10 @@ void check_steady_state(Thermostat thermo, double dt_over_mean_free_time, const 
 }
 
 TEST(Heated, SteadyTemperatureAndA2GlobalKicks) {
-  GlobalKicks<3> g;
-  g.noise = Noise::uniform;
-  check_steady_state(g, 0.02, "global uniform kicks");
+  check_steady_state<WhiteNoise>(NoiseDistribution::uniform, 0.02, "global uniform kicks");
 }
 TEST(Heated, SteadyTemperatureAndA2PoissonKicks) {
-  PoissonKicks<3> p;
-  p.noise = Noise::uniform;
-  check_steady_state(p, 0.1, "Poisson uniform kicks");
+  check_steady_state<WhiteNoisePoisson>(NoiseDistribution::uniform, 0.1, "Poisson uniform kicks");
 }
 
 }  // namespace

@@ -24,8 +24,10 @@
 
 #include "md/dsmc/instances.hpp"
 #include "md/init/velocities.hpp"
+#include "md/observers/velocity_autocorrelation.hpp"
+#include "md/observers/velocity_moments.hpp"
+#include "md/run/plan.hpp"
 #include "md/stats/running.hpp"
-#include "test_observers.hpp"
 
 namespace haff::md::dsmc {
 namespace {
@@ -49,27 +51,35 @@ void check_maxwell_model(double r, std::size_t n, int realisations) {
     p.realisation = static_cast<std::uint64_t>(k);
     Simulation<D, MaxwellKernel<D>> sim(
         draw_velocities<D>(n, VelocityDistribution::gaussian, 1.0, 1.0, 77, static_cast<std::uint64_t>(k)), p);
-    testing::MomentObserver<D> T_obs(SampleSchedule(Clock::tau, taus));
-    testing::AutocorrelationObserver<D> C_obs(tau_w, lags);
+    // The shared recorders of md/observers/: moments on the tau grid, C(tau_w, tau_w + lag) with
+    // lag 0 first for C(tau_w, tau_w).
+    VelocityMomentsRecorder<D> T_obs(Clock::tau, taus);
+    std::vector<double> lags0{0.0};
+    lags0.insert(lags0.end(), lags.begin(), lags.end());
+    VelocityAutocorrelationRecorder<D> C_obs(Clock::tau, {tau_w}, lags0);
     sim.add_observer(T_obs);
     sim.add_observer(C_obs);
     sim.run(StopCondition::at_tau(taus.back()));
     const double rho_T = 1.0 - eps / (D * (static_cast<double>(n) - 1.0));
     const double rho_C = 1.0 - (1.0 + r) / (D * (static_cast<double>(n) - 1.0));
+    const auto N = static_cast<std::int64_t>(n);
+    const std::vector<double> times = T_obs.records()[0].other_clock;  // t at each tau sample
     for (std::size_t m = 0; m < taus.size(); ++m) {
-      const auto& s = T_obs.samples()[m];
-      const double expected = std::pow(rho_T, static_cast<double>(s.collisions));
-      zT[m].add(s.T - expected);  // T0 = 1 exactly (draw_velocities)
+      // A tau sample is taken right after collision C = ceil(tau N / 2).
+      const double c = static_cast<double>(run::collisions_at_tau(taus[m], N));
+      const double expected = std::pow(rho_T, c);
+      zT[m].add(T_obs.at(m)[0] / D - expected);  // T = <c^2>/d; T0 = 1 exactly (draw_velocities)
       decay_T[m] = expected;
       // Time of the C-th collision: mean 2C/(N omega); scaled by its own standard deviation.
-      const double c = static_cast<double>(s.collisions);
-      zt[m].add((s.time - 2.0 * c / (static_cast<double>(n) * omega)) / (2.0 * std::sqrt(c) / (n * omega)));
+      zt[m].add((times[m] - 2.0 * c / (static_cast<double>(n) * omega)) / (2.0 * std::sqrt(c) / (n * omega)));
     }
-    const double S_w = C_obs.samples()[0].value;
+    // S = N C with zero total momentum (the centre-of-mass frame is the lab frame).
+    const double S_w = static_cast<double>(n) * C_obs.at(0, 0)[0];
     for (std::size_t m = 0; m < lags.size(); ++m) {
-      const auto& s = C_obs.samples()[m + 1];
-      const double factor = std::pow(rho_C, static_cast<double>(s.collisions));
-      zC[m].add(s.value - factor * S_w);
+      const double dc =
+          static_cast<double>(run::collisions_at_tau(tau_w + lags[m], N) - run::collisions_at_tau(tau_w, N));
+      const double factor = std::pow(rho_C, dc);
+      zC[m].add(static_cast<double>(n) * C_obs.at(0, m + 1)[0] - factor * S_w);
       decay_C[m] = factor;
     }
   }

@@ -13,14 +13,34 @@
 #include "md/dsmc/instances.hpp"
 #include "md/init/velocities.hpp"
 #include "md/observers/temperature.hpp"
-#include "test_observers.hpp"
-#include "test_thermostats.hpp"
+#include "md/thermostats/white_noise.hpp"
+#include "md/thermostats/white_noise_poisson.hpp"
 
 namespace haff::md::dsmc {
 namespace {
 
-using testing::GlobalKicks;
-using testing::PoissonKicks;
+// One of the engine's thermostats that also records when it acts (global actions, per-particle
+// kicks), for the tests of the DSMC's thermostat paths.
+template <template <int> class Thermostat, int D>
+struct Recording : Thermostat<D> {
+  using Thermostat<D>::Thermostat;
+  std::vector<double> global_times, kick_times;
+  void begin_global(double t) {
+    global_times.push_back(t);
+    Thermostat<D>::begin_global(t);
+  }
+  void particle_kick(std::uint32_t i, std::uint32_t id, Vec<D>& v, double t) {
+    kick_times.push_back(t);
+    Thermostat<D>::particle_kick(i, id, v, t);
+  }
+};
+
+WhiteNoiseParameters kicks(double A, double dt) {
+  WhiteNoiseParameters p;
+  p.A = A;
+  p.dt = dt;
+  return p;
+}
 
 template <int D>
 std::vector<Vec<D>> maxwellian(std::size_t n, std::uint64_t seed = 7, double T0 = 1.0) {
@@ -235,7 +255,7 @@ void check_split_runs(Sim a, Sim b, Sim c) {
   b.run(StopCondition::at_tau(3.7));
   b.run(StopCondition::at_time(b.time() + 1.3));
   b.run(StopCondition::at_tau(12));
-  testing::MomentObserver<Sim::dimension> probe(SampleSchedule(Clock::time, {0.5, 1.5, 2.5}));
+  TemperatureObserver<Sim::dimension> probe(SampleSchedule(Clock::time, {0.5, 1.5, 2.5}));
   c.add_observer(probe);
   c.run(StopCondition::at_tau(12));
   EXPECT_EQ(probe.samples().size(), 3u);
@@ -251,10 +271,8 @@ TEST(Simulation, SplitRunsFollowTheSameTrajectory) {
   const auto w = maxwellian<2>(600);
   check_split_runs(MM(w, params(0.8)), MM(w, params(0.8)), MM(w, params(0.8)));
   // With a thermostat acting at its own times.
-  using Heated = Simulation<3, HardSphereKernel<3>, GlobalKicks<3>>;
-  GlobalKicks<3> th;
-  th.A = 0.05;
-  th.dt = 0.2;
+  using Heated = Simulation<3, HardSphereKernel<3>, WhiteNoise<3>>;
+  const WhiteNoise<3> th(kicks(0.05, 0.2));
   Heated h1(v, params(0.8), th), h2(v, params(0.8), th), h3(v, params(0.8), th);
   h1.start_thermostat();
   h2.start_thermostat();
@@ -263,16 +281,14 @@ TEST(Simulation, SplitRunsFollowTheSameTrajectory) {
 }
 
 TEST(Simulation, CheckpointContinuesBitForBit) {
-  using Sim = Simulation<3, HardSphereKernel<3>, PoissonKicks<3>>;
-  PoissonKicks<3> th;
-  th.A = 0.02;
-  th.dt = 0.5;
+  using Sim = Simulation<3, HardSphereKernel<3>, WhiteNoisePoisson<3>>;
+  const WhiteNoisePoisson<3> th(kicks(0.02, 0.5));
   Parameters p = params(0.85);
   p.track_positions = true;
   Sim a(maxwellian<3>(700), p, th);
   a.start_thermostat();
   a.run(StopCondition::at_tau(4));
-  Sim b(a.save_state(), PoissonKicks<3>{th});
+  Sim b(a.save_state(), WhiteNoisePoisson<3>{});
   md::testing::expect_identical(a.save_state(), b.save_state());
   a.run(StopCondition::at_tau(11));
   b.run(StopCondition::at_tau(11));
@@ -297,14 +313,11 @@ TEST(Simulation, ResetClockRestartsTimeTauAndCounters) {
 // Global actions happen at t = k dt exactly, before samples and stops at the same instant, and the
 // centre-of-mass removal keeps the momentum at zero to round-off.
 TEST(Thermostat, GlobalKicksAtMultiplesOfDtWithZeroMomentum) {
-  GlobalKicks<3> th;
-  th.A = 0.01;
-  th.dt = 0.5;
-  th.record_times = true;
-  Simulation<3, HardSphereKernel<3>, GlobalKicks<3>> sim(maxwellian<3>(500), params(0.9), th);
+  using Th = Recording<WhiteNoise, 3>;
+  Simulation<3, HardSphereKernel<3>, Th> sim(maxwellian<3>(500), params(0.9), Th(kicks(0.01, 0.5)));
   sim.start_thermostat();
   sim.run(StopCondition::at_time(10.5));
-  const auto& times = sim.thermostat().times;
+  const auto& times = sim.thermostat().global_times;
   ASSERT_EQ(times.size(), 21u);
   for (std::size_t k = 0; k < times.size(); ++k) EXPECT_EQ(times[k], 0.5 * static_cast<double>(k + 1));
   EXPECT_EQ(sim.counters().global_actions, 21u);
@@ -321,11 +334,8 @@ TEST(Thermostat, GlobalKicksAtMultiplesOfDtWithZeroMomentum) {
 
 // Per-particle events come in time order, each particle at its own Poisson times.
 TEST(Thermostat, PoissonKicksInTimeOrder) {
-  PoissonKicks<2> th;
-  th.A = 0.01;
-  th.dt = 2.0;
-  th.record_times = true;
-  Simulation<2, HardSphereKernel<2>, PoissonKicks<2>> sim(maxwellian<2>(300), params(0.9), th);
+  using Th = Recording<WhiteNoisePoisson, 2>;
+  Simulation<2, HardSphereKernel<2>, Th> sim(maxwellian<2>(300), params(0.9), Th(kicks(0.01, 2.0)));
   sim.start_thermostat();
   sim.run(StopCondition::at_time(40.0));
   const auto& t = sim.thermostat().kick_times;
