@@ -63,9 +63,34 @@ void resolve_kick_interval(RunConfig& c) {
     return;
   }
   if (!(n > 0.0) || !std::isfinite(n)) return;
-  const double dt = thermostat_defaults::dt(static_cast<int>(c.system.d), n, sigma, mass, r, A,
-                                            static_cast<std::size_t>(c.system.N));
+  const double dt =
+      thermostat_defaults::dt(static_cast<int>(c.system.d), n, sigma, mass, r, A, static_cast<std::size_t>(c.system.N));
   if (dt > 0.0 && std::isfinite(dt)) c.thermostat.dt = dt;
+}
+
+// The DSMC rate constants when not given: the Enskog chi at the packing fraction (the theory's
+// contact value: Carnahan-Starling in 3D, Henderson in 2D) and, for the Maxwell kernel, the
+// hard-sphere Enskog collision frequency at T0. Out-of-range inputs leave them absent for
+// validation to report.
+void resolve_dsmc(RunConfig& c) {
+  if (c.system.solver != Solver::dsmc || (c.system.d != 2 && c.system.d != 3)) return;
+  const double sigma = c.system.sigma, mass = c.system.mass;
+  if (!(sigma > 0.0) || !(mass > 0.0) || c.system.N < 1) return;
+  double n = 0.0;
+  try {
+    n = c.system.number_density();
+  } catch (const std::exception&) {
+    return;
+  }
+  const double phi = thermostat_defaults::packing_fraction(static_cast<int>(c.system.d), n, sigma);
+  if (!(n > 0.0) || !std::isfinite(n) || !(phi < close_packing_fraction(static_cast<int>(c.system.d)))) return;
+  if (c.dsmc.kernel == DsmcKernel::hard_sphere && !c.dsmc.chi)
+    c.dsmc.chi = thermostat_defaults::contact_value(static_cast<int>(c.system.d), phi);
+  if (c.dsmc.kernel == DsmcKernel::maxwell && !c.dsmc.maxwell_frequency && c.initial.T0 > 0.0 &&
+      std::isfinite(c.initial.T0))
+    c.dsmc.maxwell_frequency =
+        thermostat_defaults::collision_frequency_at_unit_temperature(static_cast<int>(c.system.d), n, sigma, mass) *
+        std::sqrt(c.initial.T0);
 }
 
 void resolve(RunConfig& c) {
@@ -78,6 +103,7 @@ void resolve(RunConfig& c) {
   }
   if (!c.checkpoint.path) c.checkpoint.path = c.output.path + ".checkpoint";
   resolve_kick_interval(c);
+  resolve_dsmc(c);
 }
 
 namespace {
@@ -152,8 +178,8 @@ class Checks {
     if (phi >= close_packing_fraction(s.d)) {
       error(fmt::format("{} give packing fraction {:.4g}, above close packing {:.4f} in d = {}", source, phi,
                         close_packing_fraction(s.d), s.d));
-    } else if (c_.initial.placement == Placement::random && phi >= random_placement_limit(s.d) &&
-               clean({"initial.placement"})) {
+    } else if (s.solver == Solver::edmd && c_.initial.placement == Placement::random &&
+               phi >= random_placement_limit(s.d) && clean({"initial.placement"})) {
       error(
           fmt::format("{} give packing fraction {:.4g}, beyond {:.4f}, where random sequential placement "
                       "saturates in d = {}: set initial.placement = \"lattice\"",
@@ -238,6 +264,26 @@ class Checks {
     }
     within_end(s.histogram.tau, "sampling.histogram.tau", Clock::tau);
     within_end(c_.output.snapshots, "output.snapshots", Clock::tau);
+    dsmc_positions();
+  }
+
+  // DSMC has no positions unless dsmc.track_positions integrates the free flights: what needs
+  // them is an error that names it. (The collisional pressure needs none: DSMC reports each
+  // collision's impulse and contact vector.)
+  void dsmc_positions() {
+    if (c_.system.solver != Solver::dsmc || c_.dsmc.track_positions) return;
+    for (const auto& name : c_.sampling.two_time)
+      if (name == "mean_square_displacement" && clean({"sampling.two_time"}))
+        error(
+            "sampling.two_time: the observable \"mean_square_displacement\" needs particle positions, which "
+            "system.solver = \"dsmc\" does not have: remove it, or set dsmc.track_positions = true to integrate "
+            "the free flights between collisions",
+            {"sampling.two_time"});
+    if (!c_.output.snapshots.empty() && clean({"output.snapshots"}))
+      error(
+          "output.snapshots: particle snapshots store positions, which system.solver = \"dsmc\" does not have: "
+          "remove output.snapshots, or set dsmc.track_positions = true",
+          {"output.snapshots"});
   }
 
   void output() {

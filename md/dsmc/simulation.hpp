@@ -192,7 +192,13 @@ class Simulation {
     return 2.0 * energy_ / (static_cast<double>(D) * static_cast<double>(n_) * p_.mass);
   }
 
+  // The copy is made once per state and time: several observers sampled at one point share it.
   [[nodiscard]] View<D> view_at(double t) {
+    if (view_filled_ && view_version_ == state_version_ && view_time_ == t)
+      return view_buffer_.view(n_, box_, p_.sigma, p_.mass, t, ctr_);
+    view_filled_ = true;
+    view_version_ = state_version_;
+    view_time_ = t;
     return view_buffer_.fill([this](std::size_t i) -> const Vec<D>& { return q_[i].v; },
                              p_.track_positions ? x_.data() : nullptr, p_.track_positions ? tx_.data() : nullptr, n_,
                              box_, p_.sigma, p_.mass, t, ctr_);
@@ -362,6 +368,11 @@ class Simulation {
   Thermostat thermo_;
   Box<D> box_{};
   ViewBuffer<D> view_buffer_;
+  // Velocity changes so far (collisions, kicks, clock resets): the view buffer is current while
+  // its version and time match.
+  std::uint64_t state_version_ = 0, view_version_ = 0;
+  double view_time_ = 0.0;
+  bool view_filled_ = false;
   std::uint32_t threshold_n_ = 0, threshold_n1_ = 0;
   std::array<std::pair<std::uint32_t, std::uint32_t>, lookahead> pairs_{};
   std::size_t pairs_head_ = 0;

@@ -96,6 +96,7 @@ void Simulation<D, Kernel, Thermostat>::collide(std::uint32_t i, std::uint32_t j
   }
   ++ctr_.collisions;
   ++total_collisions_;
+  ++state_version_;
   const double loss = 0.25 * p_.mass * (1.0 - r * r) * imp.gn_abs2;
   const double gn = std::sqrt(imp.gn_abs2);
   ctr_.energy_loss += loss;
@@ -203,6 +204,7 @@ void Simulation<D, Kernel, Thermostat>::global_action(double t) {
     }
   }
   energy_ = 0.5 * p_.mass * e;
+  ++state_version_;
   thermo_.end_global();
   ++ctr_.global_actions;
 }
@@ -221,6 +223,7 @@ void Simulation<D, Kernel, Thermostat>::particle_kicks_until(double t, bool& rat
     energy_ += 0.5 * p_.mass * (after - before);
     ++ctr_.particle_kicks;
     ++ctr_.events;
+    ++state_version_;
     if constexpr (Kernel::rate_depends_on_g) {
       if (majorant_.update(q_, i, after)) {
         ++stats_.rate_changes;
@@ -270,6 +273,7 @@ void Simulation<D, Kernel, Thermostat>::reset_clock() {
   rebuild_heap();
   now_ = 0.0;
   ctr_ = Counters{};
+  ++state_version_;
 }
 
 // --- checkpoint state ------------------------------------------------------------------------------
@@ -393,6 +397,7 @@ void Simulation<D, Kernel, Thermostat>::load_state(const StateArrays& s) {
   }
   thermo_.load(s, n_);
   rebuild_heap();
+  ++state_version_;
 }
 
 }  // namespace haff::md::dsmc

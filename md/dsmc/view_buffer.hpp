@@ -54,6 +54,11 @@ class ViewBuffer {
         }
       }
     }
+    return view(n, box, sigma, mass, time, counters);
+  }
+  // A view of what the last fill() stored (for several observers sampled at one point).
+  [[nodiscard]] View<D> view(std::size_t n, const Box<D>& box, double sigma, double mass, double time,
+                             const Counters& counters) const {
     return View<D>(blocks_.data(), images_.data(), n, box, sigma, mass, time, counters);
   }
 

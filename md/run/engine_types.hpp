@@ -1,11 +1,12 @@
 #pragma once
-// The one place where a run configuration chooses the engine's compile-time types: dimension,
-// collision rule and thermostat. Everything else in md/run/ is written once for any
-// Engine<D, Rule, Thermostat>.
+// The one place where a run configuration chooses the solver's compile-time types: solver
+// (system.solver), dimension, collision rule or DSMC kernel, and thermostat. Everything else in
+// md/run/ is written once for any simulation type (Engine<D, Rule, Thermostat> or
+// dsmc::Simulation<D, Kernel, Thermostat>; md/run/solvers.hpp says how each is built).
 //
-// A new thermostat (md/thermostats/) plugs in here: one `case` in dispatch_thermostat(), one
-// make_thermostat() overload that builds it from the configuration, and its Engine instances in
-// md/engine_instances.hpp.
+// A new thermostat (md/thermostats/) plugs in here: one `case` in with_thermostat(), one
+// make_thermostat() overload in md/run/solvers.hpp that builds it from the configuration, and its
+// Engine instances in md/engine_instances.hpp (and DSMC instances in md/dsmc/instances.hpp).
 
 #include <cstdint>
 #include <stdexcept>
@@ -15,7 +16,7 @@
 #include <fmt/format.h>
 
 #include "md/config/config.hpp"
-#include "md/engine_instances.hpp"
+#include "md/run/solvers.hpp"
 
 namespace haff::md::run {
 
@@ -25,61 +26,23 @@ class Unavailable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-template <class Rule>
-struct RuleTag {};
-
-// The production rule with restitution r (r = 1 for the elastic equilibration).
-inline ConstantRestitution make_rule(RuleTag<ConstantRestitution>, const config::RunConfig&, double r) {
-  return ConstantRestitution(r);
-}
-inline TCModel make_rule(RuleTag<TCModel>, const config::RunConfig& c, double r) {
-  return TCModel(r, c.production.t_c.value_or(0.0));
-}
-
-template <class Thermostat>
-struct ThermostatTag {};
-
-// The production thermostat of one realisation (its random stream is keyed on seed and
-// realisation). The engine only starts it when production begins.
-template <int D>
-NoThermostat<D> make_thermostat(ThermostatTag<NoThermostat<D>>, const config::RunConfig&, std::int64_t) {
-  return {};
-}
-
-// Kick parameters from the (resolved, validated) configuration; the stream is keyed on the run's
-// seed and the realisation index.
-inline WhiteNoiseParameters kick_parameters(const config::RunConfig& c, std::int64_t realisation) {
-  if (!c.thermostat.dt) throw std::invalid_argument("thermostat.dt is not set (a validated configuration has it)");
-  WhiteNoiseParameters p;
-  p.A = c.thermostat.A;
-  p.dt = *c.thermostat.dt;
-  p.noise = c.thermostat.noise == config::NoiseDistribution::gaussian ? NoiseDistribution::gaussian
-                                                                        : NoiseDistribution::uniform;
-  p.seed = static_cast<std::uint64_t>(c.system.seed);
-  p.realisation = static_cast<std::uint32_t>(realisation);
-  return p;
-}
-template <int D>
-WhiteNoise<D> make_thermostat(ThermostatTag<WhiteNoise<D>>, const config::RunConfig& c, std::int64_t realisation) {
-  return WhiteNoise<D>(kick_parameters(c, realisation));
-}
-template <int D>
-WhiteNoisePoisson<D> make_thermostat(ThermostatTag<WhiteNoisePoisson<D>>, const config::RunConfig& c,
-                                     std::int64_t realisation) {
-  return WhiteNoisePoisson<D>(kick_parameters(c, realisation));
+// Calls f.template operator()<Thermostat>() for the configuration's thermostat in dimension D.
+template <int D, class F>
+decltype(auto) with_thermostat(const config::RunConfig& c, F&& f) {
+  switch (c.thermostat.kind) {
+    case config::ThermostatKind::none:
+      return f.template operator()<NoThermostat<D>>();
+    case config::ThermostatKind::white_noise:
+      return f.template operator()<WhiteNoise<D>>();
+    case config::ThermostatKind::white_noise_poisson:
+      return f.template operator()<WhiteNoisePoisson<D>>();
+  }
+  throw std::logic_error("unknown thermostat kind");
 }
 
 template <int D, class Rule, class F>
 decltype(auto) dispatch_thermostat(const config::RunConfig& c, F&& f) {
-  switch (c.thermostat.kind) {
-    case config::ThermostatKind::none:
-      return f.template operator()<D, Rule, NoThermostat<D>>();
-    case config::ThermostatKind::white_noise:
-      return f.template operator()<D, Rule, WhiteNoise<D>>();
-    case config::ThermostatKind::white_noise_poisson:
-      return f.template operator()<D, Rule, WhiteNoisePoisson<D>>();
-  }
-  throw std::logic_error("unknown thermostat kind");
+  return with_thermostat<D>(c, [&]<class Thermostat>() { return f.template operator()<D, Rule, Thermostat>(); });
 }
 
 template <int D, class F>
@@ -97,9 +60,33 @@ decltype(auto) dispatch(const config::RunConfig& c, F&& f) {
   return dispatch_rule<3>(c, f);
 }
 
+// The DSMC simulation type of the configuration in dimension D.
+template <int D, class F>
+decltype(auto) dispatch_dsmc(const config::RunConfig& c, F&& f) {
+  return with_thermostat<D>(c, [&]<class Thermostat>() {
+    if (c.dsmc.kernel == config::DsmcKernel::maxwell)
+      return f.template operator()<dsmc::Simulation<D, dsmc::MaxwellKernel<D>, Thermostat>>();
+    return f.template operator()<dsmc::Simulation<D, dsmc::HardSphereKernel<D>, Thermostat>>();
+  });
+}
+
+// Calls f.template operator()<Simulation>() with the simulation type of the configuration: the
+// engine (system.solver = "edmd") or the DSMC solver ("dsmc"). Throws Unavailable for a valid
+// choice that is not built in.
+template <class F>
+decltype(auto) dispatch_simulation(const config::RunConfig& c, F&& f) {
+  if (c.system.solver == config::Solver::dsmc) {
+    if (c.system.d == 2) return dispatch_dsmc<2>(c, f);
+    if (c.system.d != 3) throw std::invalid_argument(fmt::format("system.d must be 2 or 3, got {}", c.system.d));
+    return dispatch_dsmc<3>(c, f);
+  }
+  return dispatch(
+      c, [&]<int D, class Rule, class Thermostat>() { return f.template operator()<Engine<D, Rule, Thermostat>>(); });
+}
+
 // Throws Unavailable unless this build can run the configuration.
 inline void check_available(const config::RunConfig& c) {
-  dispatch(c, []<int D, class Rule, class Thermostat>() {});
+  dispatch_simulation(c, []<class Simulation>() {});
 }
 
 }  // namespace haff::md::run

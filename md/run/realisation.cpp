@@ -34,14 +34,6 @@ void insert(io::EnsembleResults& results, const RealisationResult& r) {
 
 namespace {
 
-md::Placement placement_of(config::Placement p) {
-  return p == config::Placement::lattice ? md::Placement::lattice : md::Placement::random;
-}
-md::VelocityDistribution velocities_of(config::VelocityDistribution v) {
-  return v == config::VelocityDistribution::uniform ? md::VelocityDistribution::uniform
-                                                    : md::VelocityDistribution::gaussian;
-}
-
 StopCondition production_stop(const config::ProductionConfig& p) {
   StopCondition s;
   if (p.tau_max) s.tau = *p.tau_max;
@@ -68,10 +60,13 @@ double production_weight(const config::RunConfig& c) {
   return std::max(c.equilibration.tau, 1.0);
 }
 
-template <int D, class Rule, class Thermostat>
+// One realisation on any solver: EngineType is Engine<D, Rule, Thermostat> or
+// dsmc::Simulation<D, Kernel, Thermostat>, built and reconfigured through SolverOps.
+template <class EngineType>
 class RealisationRun {
  public:
-  using EngineType = Engine<D, Rule, Thermostat>;
+  using Ops = SolverOps<EngineType>;
+  static constexpr int D = Ops::dimension;
 
   RealisationRun(const RunPlan& plan, std::int64_t realisation, const RealisationOptions& options)
       : plan_(plan), c_(plan.config), r_(realisation), options_(options), started_(Clock::now()) {
@@ -93,7 +88,7 @@ class RealisationRun {
       equilibration_events_ = engine_->counters().events;
       // The paper's protocol: production starts from the equilibrated state with the clock at 0.
       engine_->reset_clock();
-      engine_->rule().set_restitution(c_.production.r);
+      Ops::set_restitution(*engine_, c_.production.r);
       engine_->start_thermostat();
       phase_ = Phase::production;
       make_recorders();
@@ -109,15 +104,7 @@ class RealisationRun {
   using Clock = std::chrono::steady_clock;
 
   void build() {
-    Box<D> box;
-    const auto edges = c_.system.box_edges();
-    for (int k = 0; k < D; ++k) box.edge[k] = edges[static_cast<std::size_t>(k)];
-    const auto init =
-        make_initial_state<D>(box, static_cast<std::size_t>(c_.system.N), c_.system.sigma, c_.system.mass,
-                              placement_of(c_.initial.placement), velocities_of(c_.initial.velocity), c_.initial.T0,
-                              static_cast<std::uint64_t>(c_.system.seed), static_cast<std::uint64_t>(r_));
-    engine_ = std::make_unique<EngineType>(init, make_rule(RuleTag<Rule>{}, c_, 1.0),
-                                           make_thermostat(ThermostatTag<Thermostat>{}, c_, r_));
+    engine_ = Ops::build(c_, r_);
     phase_ = Phase::equilibration;
   }
 
@@ -125,8 +112,7 @@ class RealisationRun {
     if (s.scalar<std::int64_t>("run/realisation") != r_)
       throw std::runtime_error(fmt::format("checkpoint state of realisation {} given to realisation {}",
                                            s.scalar<std::int64_t>("run/realisation"), r_));
-    engine_ = std::make_unique<EngineType>(s, make_rule(RuleTag<Rule>{}, c_, 1.0),
-                                           make_thermostat(ThermostatTag<Thermostat>{}, c_, r_));
+    engine_ = Ops::restore(s, c_, r_);
     phase_ = s.scalar<std::int64_t>("run/phase") == 0 ? Phase::equilibration : Phase::production;
     const auto& eq = s.get<std::uint64_t>("run/equilibration", 2);
     equilibration_collisions_ = eq[0];
@@ -259,9 +245,8 @@ class RealisationRun {
 }  // namespace
 
 RealisationResult run_realisation(const RunPlan& plan, std::int64_t realisation, const RealisationOptions& options) {
-  return dispatch(plan.config, [&]<int D, class Rule, class Thermostat>() {
-    return RealisationRun<D, Rule, Thermostat>(plan, realisation, options).run();
-  });
+  return dispatch_simulation(
+      plan.config, [&]<class Simulation>() { return RealisationRun<Simulation>(plan, realisation, options).run(); });
 }
 
 }  // namespace haff::md::run

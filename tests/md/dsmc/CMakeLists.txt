@@ -7,3 +7,7 @@ haff_add_gtest(haff-test-dsmc-physics
   SOURCES test_maxwell_model.cpp test_hard_spheres.cpp test_heated.cpp
   LIBS haff::md haff::theory GSL::gsl
   LABELS statistical)
+haff_add_gtest(haff-test-dsmc-run
+  SOURCES test_run.cpp
+  LIBS haff::md
+  LABELS statistical)

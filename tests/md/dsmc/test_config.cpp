@@ -1,6 +1,7 @@
 // The DSMC keys of the run configuration (md/config/schema.cpp): system.solver and [dsmc].
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "md/config/load.hpp"
@@ -31,11 +32,22 @@ TEST(DsmcConfig, SolverAndKernelLoadAndRoundTrip) {
   const Loaded a = load_string(base, "test");
   EXPECT_EQ(a.config.system.solver, Solver::dsmc);
   EXPECT_EQ(a.config.dsmc.kernel, DsmcKernel::hard_sphere);
-  EXPECT_FALSE(a.config.dsmc.chi.has_value());
+  // chi resolved to the Carnahan-Starling contact value at n = 0.02, phi = pi n / 6.
+  ASSERT_TRUE(a.config.dsmc.chi.has_value());
+  const double phi = 3.14159265358979 * 0.02 / 6.0;
+  EXPECT_NEAR(*a.config.dsmc.chi, (1.0 - phi / 2.0) / std::pow(1.0 - phi, 3), 1e-12);
+  EXPECT_FALSE(a.config.dsmc.maxwell_frequency.has_value());  // hard spheres: not used
   EXPECT_TRUE(a.warnings.empty());
   const Loaded b = load_string(base, "test", {"dsmc.kernel=maxwell", "dsmc.maxwell_frequency=0.3"});
   EXPECT_EQ(b.config.dsmc.kernel, DsmcKernel::maxwell);
   EXPECT_EQ(b.config.dsmc.maxwell_frequency, 0.3);
+  EXPECT_FALSE(b.config.dsmc.chi.has_value());  // Maxwell kernel: not used
+  // The Maxwell frequency defaults to the hard-sphere Enskog frequency at T0 = 4:
+  // 4 sqrt(pi) chi n sigma^2 sqrt(T0 / m).
+  const Loaded m = load_string(base, "test", {"dsmc.kernel=maxwell", "initial.T0=4.0"});
+  ASSERT_TRUE(m.config.dsmc.maxwell_frequency.has_value());
+  EXPECT_NEAR(*m.config.dsmc.maxwell_frequency, 4.0 * std::sqrt(3.14159265358979) * *a.config.dsmc.chi * 0.02 * 2.0,
+              1e-12);
   EXPECT_EQ(from_toml(to_toml(b.config), "round-trip"), b.config);
   EXPECT_NE(to_toml(b.config).find("kernel = \"maxwell\""), std::string::npos);
   // The engine stays the default.
@@ -50,6 +62,20 @@ TEST(DsmcConfig, BadValuesNameTheirKeys) {
   const std::string tc = error_of(base, {"production.rule=tc", "production.t_c=0.1"});
   EXPECT_NE(tc.find("production.rule"), std::string::npos) << tc;
   EXPECT_NE(tc.find("dsmc"), std::string::npos) << tc;
+}
+
+// DSMC has no positions unless it integrates the free flights: the mean-square displacement and
+// particle snapshots are errors that name them, before any work starts.
+TEST(DsmcConfig, ObservablesThatNeedPositionsAreRejected) {
+  const std::string msd =
+      error_of(base, {"sampling.two_time=[\"velocity_autocorrelation\", \"mean_square_displacement\"]"});
+  EXPECT_NE(msd.find("mean_square_displacement"), std::string::npos) << msd;
+  EXPECT_NE(msd.find("dsmc"), std::string::npos) << msd;
+  const std::string snap = error_of(base, {"output.snapshots=[1.0]"});
+  EXPECT_NE(snap.find("output.snapshots"), std::string::npos) << snap;
+  // Fine: the same with tracked positions, and the collisional pressure without them.
+  EXPECT_EQ(error_of(base, {"sampling.two_time=[\"mean_square_displacement\"]", "dsmc.track_positions=true"}), "");
+  EXPECT_EQ(error_of(base, {"sampling.observables=[\"temperature\", \"pressure\"]"}), "");
 }
 
 TEST(DsmcConfig, KeysWithoutEffectWarn) {
