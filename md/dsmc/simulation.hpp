@@ -101,7 +101,7 @@ class Simulation {
     }
     setup();
     fill_pairs();
-    energy_ = kinetic_energy();
+    energy_ = kinetic_energy();  // V_ref = 0 until the first refresh
     refresh_bound();
     set_rate();
   }
@@ -187,6 +187,13 @@ class Simulation {
     double s = 0.0;
     for (const auto& r : q_) s += norm2<D>(r.v);
     return 0.5 * p_.mass * s;
+  }
+  // |v|^2 in the frame of energy_.
+  [[nodiscard]] double energy_speed2(const Vec<D>& v) const {
+    if constexpr (Kernel::rate_depends_on_g)
+      return majorant_.template relative_speed2<D>(v);
+    else
+      return norm2<D>(v);
   }
   [[nodiscard]] double temperature_estimate() const {
     return 2.0 * energy_ / (static_cast<double>(D) * static_cast<double>(n_) * p_.mass);
@@ -394,7 +401,11 @@ class Simulation {
   double two_s_ = 0.0;     // 2 s_c
   double accept_b_ = 0.0;  // 2 (u_max - s_c) / (1 - share_a)
   std::uint32_t slots_ = 1, threshold_slots_ = 0;
-  double energy_ = 0.0;                 // kinetic energy, followed through collisions and kicks
+  // Kinetic energy relative to the majorant's reference velocity (hard spheres; the lab frame for
+  // the Maxwell kernel), followed through collisions (whose loss is the same in every frame) and
+  // kicks: it decides the refreshes and scales the speed histogram, which a centre-of-mass
+  // velocity larger than the thermal speed must not blur (md/dsmc/majorant.hpp).
+  double energy_ = 0.0;
   double refresh_energy_low_ = 0.0;     // energy at the last refresh / refresh_cooling
   double refresh_energy_high_ = 0.0;    // energy at the last refresh * refresh_cooling
   std::uint64_t total_collisions_ = 0;  // never reset: schedules the refreshes

@@ -112,8 +112,8 @@ void Simulation<D, Kernel, Thermostat>::collide(std::uint32_t i, std::uint32_t j
     for (auto* o : collision_observers_) o->on_collision(c);
   }
   if constexpr (Kernel::rate_depends_on_g) {
-    bool restart = majorant_.update(q_, i, norm2<D>(a));
-    restart = majorant_.update(q_, j, norm2<D>(b)) || restart;
+    bool restart = majorant_.template update<D>(q_, i);
+    restart = majorant_.template update<D>(q_, j) || restart;
     if (restart) ++stats_.rate_changes;
     if (refresh_due()) {
       refresh_bound();
@@ -197,10 +197,9 @@ void Simulation<D, Kernel, Thermostat>::global_action(double t) {
   for (std::uint32_t i = 0; i < n_; ++i) {
     Vec<D>& v = q_[i].v;
     for (int k = 0; k < D; ++k) v[k] -= mean[k];
-    const double v2 = norm2<D>(v);
-    e += v2;
+    e += energy_speed2(v);
     if constexpr (Kernel::rate_depends_on_g) {
-      if (majorant_.update(q_, i, v2)) ++stats_.rate_changes;
+      if (majorant_.template update<D>(q_, i)) ++stats_.rate_changes;
     }
   }
   energy_ = 0.5 * p_.mass * e;
@@ -217,15 +216,15 @@ void Simulation<D, Kernel, Thermostat>::particle_kicks_until(double t, bool& rat
     const auto [tk, i] = heap_.back();
     heap_.pop_back();
     if (p_.track_positions) sync_position(i, tk);
-    const double before = norm2<D>(q_[i].v);
+    const double before = energy_speed2(q_[i].v);
     thermo_.particle_kick(i, i, q_[i].v, tk);
-    const double after = norm2<D>(q_[i].v);
+    const double after = energy_speed2(q_[i].v);
     energy_ += 0.5 * p_.mass * (after - before);
     ++ctr_.particle_kicks;
     ++ctr_.events;
     ++state_version_;
     if constexpr (Kernel::rate_depends_on_g) {
-      if (majorant_.update(q_, i, after)) {
+      if (majorant_.template update<D>(q_, i)) {
         ++stats_.rate_changes;
         rate_changed = true;
       }
@@ -353,7 +352,8 @@ void Simulation<D, Kernel, Thermostat>::load_state(const StateArrays& s) {
   const auto& fast = s.get<std::uint64_t>("dsmc/fast");
   for (auto f : fast)
     if (f >= n_) throw std::runtime_error("checkpoint: dsmc/fast out of range");
-  majorant_.restore(s.get<double>("dsmc/majorant", 4), std::vector<std::uint32_t>(fast.begin(), fast.end()), q_);
+  majorant_.restore(s.get<double>("dsmc/majorant", SpeedSplitMajorant::scalar_count),
+                    std::vector<std::uint32_t>(fast.begin(), fast.end()), q_);
   set_rate();
   rate_ = clock[0];
   t_base_ = clock[1];

@@ -107,5 +107,47 @@ TEST(MaxwellModel, TemperatureAndAutocorrelationDecayExactly2D) {
   check_maxwell_model<2>(0.8, 1000, 200);
 }
 
+// The scaling state of the cooling Maxwell model is not Maxwellian: its kurtosis follows exactly
+// from the closed fourth-moment equation. Per collision of particle 1 with a random partner,
+// E[d<v^2>] = -(eps/(2d)) <v^2> and
+//   E[d<v^4>] = (2/d)[(f^2 - 2f) <v^4> + f^2 <v^2>^2]
+//             + [(12f^2 - 12f^3 + 6f^4) <v^4> + (4f^2 - 12f^3 + 6f^4)(1 + 2/d) <v^2>^2] / (d(d+2)),
+// f = (1 + r)/2 (angular averages over n uniform on the sphere, partner independent and isotropic);
+// a constant <v^4>/<v^2>^2 then gives a2 = 6(1 - r)^2 / (4d - 7 + 3r(2 - r)) (derived in
+// docs/dsmc.md; A. Santos, Physica A 321, 442 (2003) finds the same). 3D, r = 0.5: 0.2069.
+// The same equation relaxes x = <v^4>/<v^2>^2 at the rate
+//   [4(d + 2)(1 + r)^2 - 3r^4 - 6r^2 - 24r - 15] / (8d(d + 2)) per collision (0.136 here),
+// so from a Maxwellian (a2 = 0) a2 is within 2.3e-4 of its limit at tau = 50. Measured: a2
+// averaged over tau = 50-90 in 8 runs of N = 5e4; tolerance 4 standard errors of the mean of the
+// 8 run averages, plus that transient and the finite-N bias, O(1/N) relative (< 1e-4).
+TEST(MaxwellModel, ScalingStateKurtosisIsExact) {
+  constexpr int D = 3;
+  const double r = 0.5;
+  const double exact = 6.0 * (1.0 - r) * (1.0 - r) / (4.0 * D - 7.0 + 3.0 * r * (2.0 - r));
+  RunningStats runs;
+  for (int k = 0; k < 8; ++k) {
+    Parameters p;
+    p.restitution = r;
+    p.maxwell_frequency = 1.0;
+    p.seed = 31;
+    p.realisation = static_cast<std::uint64_t>(k);
+    Simulation<D, MaxwellKernel<D>> sim(
+        draw_velocities<D>(50000, VelocityDistribution::gaussian, 1.0, 1.0, 32, static_cast<std::uint64_t>(k)), p);
+    std::vector<double> taus;
+    for (int t = 50; t <= 90; ++t) taus.push_back(t);
+    VelocityMomentsRecorder<D> obs(Clock::tau, taus);
+    sim.add_observer(obs);
+    sim.run(StopCondition::at_tau(taus.back()));
+    std::vector<double> a2;
+    for (std::size_t m = 0; m < obs.samples_taken(); ++m) a2.push_back(obs.at(m)[2]);
+    double mean = 0.0;
+    for (double x : a2) mean += x / static_cast<double>(a2.size());
+    runs.add(mean);
+  }
+  std::printf("d = 3 r = 0.5 Maxwell scaling state: a2 = %.4f +- %.4f (exact %.4f)\n", runs.mean(), runs.error(),
+              exact);
+  EXPECT_NEAR(runs.mean(), exact, 4.0 * runs.error() + 2.3e-4 + 1e-4 * exact);
+}
+
 }  // namespace
 }  // namespace haff::md::dsmc

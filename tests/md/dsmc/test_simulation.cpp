@@ -326,8 +326,8 @@ TEST(Thermostat, GlobalKicksAtMultiplesOfDtWithZeroMomentum) {
   const auto& m = sim.majorant();
   std::size_t fast = 0;
   for (const auto& v : sim.velocities()) {
-    EXPECT_LE(norm2<3>(v), m.bound2());
-    if (norm2<3>(v) > m.split_speed2()) ++fast;
+    EXPECT_LE(m.relative_speed2<3>(v), m.bound2());
+    if (m.relative_speed2<3>(v) > m.split_speed2()) ++fast;
   }
   EXPECT_EQ(fast, m.fast_count());
 }
@@ -344,8 +344,26 @@ TEST(Thermostat, PoissonKicksInTimeOrder) {
   EXPECT_LE(t.back(), 40.0);
   // 300 particles x 40 / dt = 6000 kicks expected; Poisson standard deviation 77.
   EXPECT_NEAR(static_cast<double>(sim.counters().particle_kicks), 6000.0, 4 * 77.5);
+  // The kicks are not compensated: the mean velocity wanders, and the bound, measured from the
+  // mean velocity of the last refresh, still holds.
   const auto& m = sim.majorant();
-  for (const auto& v : sim.velocities()) EXPECT_LE(norm2<2>(v), m.bound2());
+  for (const auto& v : sim.velocities()) EXPECT_LE(m.relative_speed2<2>(v), m.bound2());
+}
+
+// A long cooling run: after 90 e-foldings of T the centre-of-mass velocity left by round-off
+// (~1e-18 here) exceeds the thermal speed; the bound, taken from the mean velocity, keeps the
+// acceptance at its Maxwellian value (0.36; 0.0035 with lab-frame speeds, see majorant.hpp).
+TEST(Simulation, AcceptanceSurvivesLongCooling) {
+  const std::size_t n = 2000;
+  Simulation<3, HardSphereKernel<3>> sim(maxwellian<3>(n), params(0.8));
+  sim.run(StopCondition::at_tau(750));
+  const auto before = sim.scheme_stats().candidates;
+  const auto collisions = sim.counters().collisions;
+  sim.run(StopCondition::at_tau(800));
+  const double acceptance = static_cast<double>(sim.counters().collisions - collisions) /
+                            static_cast<double>(sim.scheme_stats().candidates - before);
+  EXPECT_GT(acceptance, 0.3);
+  EXPECT_LT(sim.view().temperature(), 1e-38);
 }
 
 // --- free-flight positions ------------------------------------------------------------------------
