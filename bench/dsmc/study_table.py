@@ -19,7 +19,7 @@ def dt_shift(d, r, A_dt_over_T, kappa):
 
 rows = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
 
-print("Homogeneous cooling state (N = 10^5, 2000 collisions per particle after 30, blocking errors)\n")
+print("Homogeneous cooling state (N = 2·10^5, τ = 46 d/ε collisions per particle after 30, a2 sampled every collision per particle, blocking errors)\n")
 print("| d | r | a2 DSMC | a2 van Noije-Ernst | a2 Brilliantov-Pöschel | a2 second Sonine | DSMC/VNE − 1 "
       "| a3 DSMC | a3 second Sonine | −d ln T/dτ DSMC | Sonine, measured a2 |")
 print("| --- " * 11 + "|")
@@ -33,7 +33,7 @@ for j in rows:
           f"{j['a2_second_sonine']:.5f} | {a2 / j['a2_vne'] - 1:+.3f} ± {j['a2']['se'] / abs(j['a2_vne']):.3f} | "
           f"{pm(j['a3'])} | {j['a3_second_sonine']:.5f} | {pm(j['cooling_rate_per_collision'], 6)} | {rate_theory:.6f} |")
 
-print("\nWhite-noise steady state (N = 2·10^4, 1000 collisions per particle, uniform kicks; A such that the "
+print("\nWhite-noise steady state (N = 2·10^4, 400 collisions per particle after 30, uniform kicks; A such that the "
       "first-Sonine Ts = 1)\n")
 print("| d | r | kicks | dt (mean free times) | a2 DSMC | first-Sonine dt shift | a2 van Noije-Ernst "
       "| a2 Brilliantov-Pöschel | a2 second Sonine | Ts/Ts theory |")
@@ -49,7 +49,7 @@ for j in rows:
           f"{dt_shift(d, r, zeta_dt, kappa):+.5f} | {j['a2_vne']:.5f} | {j['a2_bp']:.5f} | "
           f"{j['a2_second_sonine']:.5f} | {pm(j['Ts_over_theory'])} |")
 
-print("\nVelocity autocorrelation (N = 5·10^4, 200 waiting times 12 collisions apart; tau clock)\n")
+print("\nVelocity autocorrelation (N = 5·10^4; waiting times 12 collisions apart: 200 elastic, 46 d/(12 ε) inelastic; τ clock)\n")
 print("| d | r | −ln C/τ at τ = 0.1 | local rate τ 1–2 | local rate τ 2–3 | local rate τ 3–5 | ∫C dτ DSMC "
       "| 1/γ first Sonine | γ first Sonine | γ_eff = 1/∫C dτ |")
 print("| --- " * 10 + "|")
