@@ -14,6 +14,7 @@ add_executable(haff
   commands/theory_a2.cpp
   commands/theory_stability.cpp
   commands/theory_table.cpp
+  commands/validate.cpp
 )
 add_dependencies(haff haff_git_commit)
 target_include_directories(haff PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

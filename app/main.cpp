@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
   haff::app::register_info(app);
   haff::app::register_run(app);
   haff::app::register_theory(app);
-  haff::app::register_pending(app, {"validate", "bench"});
+  haff::app::register_validate(app);
+  haff::app::register_pending(app, {"bench"});
   haff::app::register_merge(app);
 
   try {

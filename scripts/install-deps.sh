@@ -3,7 +3,8 @@
 # Idempotent: when everything is present it prints so and changes nothing.
 # Usage: scripts/install-deps.sh [--with-browser] [--with-mpi] [--check]
 #   --check         only list what is missing; exit 1 if anything is.
-#   --with-browser  also chromium (used by the report's browser test).
+#   --with-browser  kept for compatibility: chromium (the validation report's browser test) is now
+#                   installed by default.
 #   --with-mpi      also OpenMPI (optional multi-rank ensembles).
 set -euo pipefail
 
@@ -14,11 +15,12 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libspdlog-dev librandom123-dev
   python3-matplotlib python3-h5py python3-numpy
   clang-format
+  chromium
 )
 check_only=0
 for arg in "$@"; do
   case "$arg" in
-    --with-browser) packages+=(chromium) ;;
+    --with-browser) ;;  # chromium is in the default list
     --with-mpi) packages+=(libopenmpi-dev openmpi-bin) ;;
     --check) check_only=1 ;;
     *) echo "install-deps.sh: unknown option '$arg'" >&2; exit 2 ;;

@@ -10,6 +10,8 @@ namespace haff::app {
 void register_info(CLI::App& app);
 void register_run(CLI::App& app);
 void register_merge(CLI::App& app);
+// `haff validate` (app/commands/validate.cpp).
+void register_validate(CLI::App& app);
 // `haff theory` and its subcommands (app/commands/theory*.cpp).
 void register_theory(CLI::App& app);
 // Subcommands whose implementation is not part of this build yet: they say so and exit 2.

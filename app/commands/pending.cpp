@@ -19,7 +19,6 @@ void add_pending(CLI::App& app, const std::string& name, const std::string& desc
 }
 
 std::string description_of(std::string_view name) {
-  if (name == "validate") return "Run validation scenarios and write a theory-versus-simulation report";
   if (name == "bench") return "End-to-end throughput benchmarks";
   throw std::logic_error("no pending subcommand named " + std::string(name));
 }

@@ -1,0 +1,63 @@
+#include "validation/simulator.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "md/config/serialise.hpp"
+#include "md/io/h5md.hpp"
+
+namespace haff::validation {
+
+std::vector<std::string> Simulator::missing(const std::vector<std::string>& required) const {
+  std::vector<std::string> out;
+  for (const auto& r : required)
+    if (!capabilities.count(r)) out.push_back(r);
+  return out;
+}
+
+Simulator edmd_simulator() {
+  Simulator s;
+  s.name = "edmd";
+  s.description =
+      "event-driven molecular dynamics; the ensemble runner (md/run) is not part of this build yet, so no scenario "
+      "can be simulated";
+  // When md/run/ensemble.hpp is merged:
+  //   s.capabilities = {capability::edmd};
+  //   s.simulate = [](const md::config::RunConfig& c) { return md::run::run_ensemble(c).results; };
+  //   s.unavailable = [](const md::config::RunConfig& c) -> std::optional<std::string> {
+  //     try { md::run::check_available(c); return std::nullopt; }
+  //     catch (const md::run::Unavailable& e) { return std::string(e.what()); } };
+  return s;
+}
+
+namespace {
+md::config::RunConfig comparable(md::config::RunConfig c) {
+  c.output = {};
+  c.checkpoint = {};
+  c.ensemble.threads = 1;
+  return c;
+}
+}  // namespace
+
+Simulator stored_results_simulator(const std::string& directory, std::set<std::string> capabilities) {
+  Simulator s;
+  s.name = "stored results";
+  s.description = fmt::format("H5MD result files read from {}", directory);
+  s.capabilities = std::move(capabilities);
+  s.simulate = [directory](const md::config::RunConfig& c) {
+    const auto path = std::filesystem::path(directory) / std::filesystem::path(c.output.path).filename();
+    if (!std::filesystem::exists(path))
+      throw std::runtime_error(fmt::format("no stored result {} for this scenario", path.string()));
+    md::io::StoredRun run = md::io::read_run(path);
+    if (!(comparable(run.config) == comparable(c)))
+      throw std::runtime_error(fmt::format(
+          "{} was produced by another configuration than this scenario's tier asks for:\nstored:\n{}\nasked:\n{}",
+          path.string(), md::config::to_toml(comparable(run.config)), md::config::to_toml(comparable(c))));
+    return run.results;
+  };
+  return s;
+}
+
+}  // namespace haff::validation

@@ -1,0 +1,53 @@
+#pragma once
+// The one place where the harness meets a simulation: a Simulator turns a resolved run
+// configuration into ensemble results (per-realisation records of every series the
+// configuration asks for, md/io/results.hpp) and says which capabilities it has. A scenario
+// that requires a capability the simulator lacks is skipped with "skipped: not in this build".
+//
+// Plugging the ensemble runner in (md/run/ensemble.hpp) is one line in edmd_simulator():
+//     return {"edmd", {capability::edmd, ...}, [](const auto& c) { return md::run::run_ensemble(c).results; }};
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "md/config/config.hpp"
+#include "md/io/results.hpp"
+
+namespace haff::validation {
+
+using Simulate = std::function<md::io::EnsembleResults(const md::config::RunConfig&)>;
+
+// Capability names used in scenarios' `requires`.
+namespace capability {
+inline constexpr const char* edmd = "solver.edmd";                    // the event-driven engine and its ensemble runner
+inline constexpr const char* dsmc = "solver.dsmc";                    // the DSMC solver (md/dsmc/)
+inline constexpr const char* white_noise = "thermostat.white_noise";  // kicks at t = k dt
+inline constexpr const char* white_noise_poisson = "thermostat.white_noise_poisson";
+}  // namespace capability
+
+struct Simulator {
+  std::string name;  // shown in the report, e.g. "edmd", "synthetic", "stored results"
+  std::set<std::string> capabilities;
+  Simulate simulate;       // empty: nothing can run
+  bool synthetic = false;  // data drawn around the theory: a self-test of the harness only
+  std::string description;
+  // Optional finer probe: a reason why this configuration cannot run in this build, or nullopt.
+  std::function<std::optional<std::string>(const md::config::RunConfig&)> unavailable;
+
+  // Capabilities of `required` this simulator lacks.
+  [[nodiscard]] std::vector<std::string> missing(const std::vector<std::string>& required) const;
+};
+
+// The event-driven simulator of this build. Until the ensemble runner is merged it has no
+// capabilities (every scenario is skipped, saying so).
+Simulator edmd_simulator();
+
+// Results read back from H5MD files written earlier (haff run, or `haff validate --save-results`):
+// the configuration's output.path, resolved against `directory`. The file's stored configuration
+// must equal the requested one apart from output.*, checkpoint.* and ensemble.threads.
+Simulator stored_results_simulator(const std::string& directory, std::set<std::string> capabilities);
+
+}  // namespace haff::validation
