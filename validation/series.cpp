@@ -75,6 +75,7 @@ Curves one_time(const md::io::EnsembleResults& results, std::string_view name, s
   c.name = std::string(name);
   c.clock = s->clock;
   c.grid = s->grid;
+  c.step = s->step;
   c.realisations = s->values.realisations();
   const std::size_t n = s->grid.size();
   for (auto r : c.realisations) {

@@ -44,6 +44,7 @@ struct Curves {
   std::string name;
   md::io::Clock clock = md::io::Clock::tau;
   std::vector<double> grid;                // sample points in `clock`
+  std::vector<std::int64_t> step;          // clock tau: the collision count of each sample (else empty)
   std::vector<std::int64_t> realisations;  // ascending
   std::vector<std::vector<double>> value;  // [realisation][point]; NaN where missing
   std::vector<std::vector<double>> other;  // [realisation][point]: t (clock tau) or tau (clock t)

@@ -2,6 +2,7 @@
 // synthetic simulator (and with this build's EDMD simulator, which cannot run yet).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include <unistd.h>
@@ -152,6 +153,33 @@ TEST(Pipeline, RegressionAgainstAReference) {
   EXPECT_EQ(cmp[0].status(), Status::skipped);
   EXPECT_EQ(cmp[1].status(), Status::fail);
   std::filesystem::remove_all(file.parent_path());
+}
+
+// The H5MD route: results saved by the harness (haff run's layout) and evaluated again through
+// io::read_run give the same measurements; a file from another configuration is refused.
+TEST(Pipeline, StoredResultsGiveTheSameMeasurements) {
+  const auto scenarios = load_scenarios(scenario_dir);
+  auto opts = subset();
+  opts.only = {"free_cooling_3d"};
+  opts.results_directory = scratch("stored");
+  opts.save_results = true;
+  const auto first = run_suite(scenarios, synthetic_simulator(), opts);
+  ASSERT_TRUE(std::filesystem::exists(opts.results_directory / "free_cooling_3d.h5"));
+  opts.save_results = false;
+  const auto stored = stored_results_simulator(opts.results_directory.string(), {capability::edmd});
+  const auto second = run_suite(scenarios, stored, opts);
+  ASSERT_EQ(first.checks.size(), second.checks.size());
+  for (std::size_t i = 0; i < first.checks.size(); ++i) {
+    EXPECT_EQ(first.checks[i].name, second.checks[i].name);
+    if (std::isfinite(first.checks[i].measured)) {
+      EXPECT_EQ(first.checks[i].measured, second.checks[i].measured);
+    }
+  }
+  opts.extra_overrides = {"system.seed=2"};
+  const auto other = run_suite(scenarios, stored, opts);
+  EXPECT_TRUE(other.failed());
+  EXPECT_NE(other.variants.at(0).note.find("another configuration"), std::string::npos) << other.variants.at(0).note;
+  std::filesystem::remove_all(opts.results_directory);
 }
 
 TEST(Pipeline, Base64) {

@@ -166,7 +166,7 @@ std::vector<std::vector<double>> vacf_rates(const TwoTimeCurves& c, RateFit fit,
   return rates;
 }
 
-std::vector<double> collision_rate_at(const Curves& c, double tau_w) {
+std::vector<double> collision_rate_at(const Curves& c, double tau_w, long long N) {
   if (c.clock != md::io::Clock::tau) throw std::invalid_argument("collision_rate_at needs a series on the tau grid");
   // The three grid points nearest tau_w.
   std::vector<std::size_t> order(c.grid.size());
@@ -176,7 +176,11 @@ std::vector<double> collision_rate_at(const Curves& c, double tau_w) {
   if (order.size() < 3) throw MissingData("collision rate: the tau grid has fewer than 3 points");
   std::array<std::size_t, 3> p{order[0], order[1], order[2]};
   std::sort(p.begin(), p.end());
-  const double x0 = c.grid[p[0]], x1 = c.grid[p[1]], x2 = c.grid[p[2]];
+  auto exact_tau = [&](std::size_t i) {
+    return c.step.size() == c.grid.size() && N > 0 ? 2.0 * static_cast<double>(c.step[i]) / static_cast<double>(N)
+                                                   : c.grid[i];
+  };
+  const double x0 = exact_tau(p[0]), x1 = exact_tau(p[1]), x2 = exact_tau(p[2]);
   std::vector<double> out;
   for (std::size_t r = 0; r < c.count(); ++r) {
     const double y0 = c.other[r][p[0]], y1 = c.other[r][p[1]], y2 = c.other[r][p[2]];

@@ -71,8 +71,10 @@ std::vector<std::vector<double>> vacf_rates(const TwoTimeCurves& c, RateFit fit,
 std::vector<std::size_t> waiting_indices(const TwoTimeCurves& c, double from, double to);
 
 // d tau/dt at tau_w for each realisation, from the derivative at tau_w of the quadratic through
-// the three grid points of t(tau) nearest tau_w (second order in the spacing).
-std::vector<double> collision_rate_at(const Curves& temperature_with_time, double tau_w);
+// the three grid points of t(tau) nearest tau_w (second order in the spacing). The samples are
+// placed at their exact tau = 2 step/N (a sample is taken at the first collision that reaches
+// its grid point, up to 2/N late) when the series records its steps.
+std::vector<double> collision_rate_at(const Curves& temperature_with_time, double tau_w, long long N);
 
 // Names of computed model terms a kind offers, and their evaluation from a prediction function
 // of the Sonine approximation and the tagged-particle closure:

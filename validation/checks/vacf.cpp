@@ -123,7 +123,7 @@ void vacf_initial_rate(const CheckContext& ctx, Params& p, CheckOutput& out) {
   if (clock == "t") {
     const Curves T = one_time(ctx.results, series::temperature);
     for (std::size_t k = 0; k < ws.size(); ++k) {
-      const auto omega = collision_rate_at(T, C.waiting[ws[k]]);
+      const auto omega = collision_rate_at(T, C.waiting[ws[k]], s.in.N);
       for (std::size_t r = 0; r < C.count(); ++r) rates[r][ws[k]] *= omega.at(r);
     }
   }
