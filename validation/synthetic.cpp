@@ -94,6 +94,7 @@ struct Truth {
   bool elastic = false;
   std::vector<double> tau, t, T, a2;  // on a fine grid covering production, for interpolation
   double excess_rate = 0.0;           // 2 lambda of a growing shear flow (0 when stable)
+  double estimator_bias = 0.0;        // of the snapshot a2 (included in `a2`)
   double tau_max = 0.0;
   double T_at(double tau_) const { return interpolate(this->tau, T, tau_); }
   double t_at(double tau_) const { return interpolate(this->tau, t, tau_); }
@@ -119,8 +120,11 @@ Truth make_truth(const md::config::RunConfig& c, const SyntheticOptions& o, cons
   tr.t = h.t;
   tr.T = h.T;
   tr.a2 = h.a2;
-  if (tr.elastic) std::fill(tr.a2.begin(), tr.a2.end(), microcanonical_a2(tr.in.gas.d, tr.in.N));
-  for (auto& x : tr.a2) x += o.a2_bias;
+  // What the observers' snapshot estimator of a2 gives: the state's a2 plus its finite-N bias
+  // (exact for the elastic gas, finite_size.hpp).
+  if (tr.elastic) std::fill(tr.a2.begin(), tr.a2.end(), 0.0);
+  tr.estimator_bias = microcanonical_a2(tr.in.gas.d, tr.in.N);
+  for (auto& x : tr.a2) x += tr.estimator_bias + o.a2_bias;
   for (std::size_t i = 0; i < grid.size(); ++i) {
     if (tr.in.state == GasState::cooling && o.cooling_rate_bias != 0.0)
       tr.T[i] = tr.in.T0 * std::pow(tr.T[i] / tr.in.T0, 1.0 + o.cooling_rate_bias);
@@ -144,8 +148,8 @@ Truth make_truth(const md::config::RunConfig& c, const SyntheticOptions& o, cons
 double vacf_rate(const Truth& tr, double tau_w, const SyntheticOptions& o) {
   if (tr.elastic)
     return theory::vacf_decay_rate(theory::VacfModel::hard_spheres, tr.in.gas.d, 1.0) * (1.0 + o.vacf_rate_bias);
-  return theory::vacf_decay_rate(theory::VacfModel::hard_spheres, tr.in.gas.d, tr.in.r, tr.a2_at(tau_w),
-                                 theory::VacfSonineClosure::modified) *
+  return theory::vacf_decay_rate(theory::VacfModel::hard_spheres, tr.in.gas.d, tr.in.r,
+                                 tr.a2_at(tau_w) - tr.estimator_bias, theory::VacfSonineClosure::modified) *
          (1.0 + o.vacf_rate_bias);
 }
 
@@ -297,7 +301,7 @@ md::io::EnsembleResults synthesise(const md::config::RunConfig& c, const Synthet
       std::vector<double> other;
       const long long samples = speed ? tr.in.N : tr.in.N * d;
       for (double tau : s.grid) {
-        const auto p = bin_probabilities(tr, edges, speed, tr.a2_at(tau));
+        const auto p = bin_probabilities(tr, edges, speed, tr.a2_at(tau) - tr.estimator_bias);
         const auto counts = multinomial(hgen, samples, p);
         for (std::size_t b = 0; b < bins; ++b)
           v.push_back(counts[b] / (static_cast<double>(samples) * (edges[b + 1] - edges[b])));

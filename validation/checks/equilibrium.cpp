@@ -143,13 +143,22 @@ void a2(const CheckContext& ctx, Params& p, CheckOutput& out) {
         c.predicted, in.N);
     predict = [&](theory::SonineApproximation, theory::VacfSonineClosure) { return c.predicted; };
   } else {
-    predict = [&](theory::SonineApproximation ap, theory::VacfSonineClosure) { return state_a2(in, state, ap); };
+    // The observers' a2 is the snapshot estimator d/(d+2) <c^4>/<c^2>^2 - 1 over N particles of
+    // zero total momentum: for a Maxwellian it is biased by exactly -2/(d(N-1) + 2) (the
+    // normalised velocities are uniform on the sphere, finite_size.hpp), and for a distribution
+    // with a small a2 by the same amount up to O(a2/N). The prediction carries that bias.
+    const double bias = microcanonical_a2(in.gas.d, in.N);
+    predict = [&, bias](theory::SonineApproximation ap, theory::VacfSonineClosure) {
+      return state_a2(in, state, ap) + bias;
+    };
     c.predicted = predict(approx, theory::VacfSonineClosure::standard);
-    c.prediction = fmt::format("{} a2 of the {} ({})", p.text("approximation", "linear"),
+    c.prediction = fmt::format("{} a2 = {:.6g} of the {} ({}), plus the finite-N bias {:.3g} of the snapshot estimator",
+                               p.text("approximation", "linear"), state_a2(in, state, approx),
                                state == GasState::cooling ? "homogeneous cooling state" : "white-noise steady state",
                                approx == theory::SonineApproximation::nonlinear
                                    ? "Brilliantov & Poeschel, PRE 61, 2809 (2000)"
-                                   : "van Noije & Ernst, Granular Matter 1, 57 (1998)");
+                                   : "van Noije & Ernst, Granular Matter 1, 57 (1998)",
+                               bias);
   }
   add_computed_terms(c, terms, predict, approx, theory::VacfSonineClosure::standard);
   // Figure: a2(tau) with the prediction.
