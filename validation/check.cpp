@@ -23,7 +23,8 @@ double Check::model_tolerance() const {
 }
 
 double Check::tolerance() const {
-  if (!(stderr_ >= 0.0)) throw std::invalid_argument("check '" + name + "': stderr must be >= 0");
+  if (stderr_ < 0.0) throw std::invalid_argument("check '" + name + "': stderr must be >= 0");
+  if (std::isnan(stderr_)) return std::numeric_limits<double>::quiet_NaN();  // unknown: cannot pass
   const double model_part = model_tolerance();
   if (stderr_ == 0.0) return model_part;  // an exact measurement: only the model part
   return k_sigma * stderr_ + model_part;

@@ -66,7 +66,7 @@ struct Check {
   double false_alarm = std::numeric_limits<double>::quiet_NaN();
 
   [[nodiscard]] double model_tolerance() const;  // sum of the model terms
-  [[nodiscard]] double tolerance() const;        // k * stderr + model_tolerance
+  [[nodiscard]] double tolerance() const;        // k * stderr + model_tolerance (NaN if stderr is unknown)
   // (measured - predicted)/stderr; +-inf when stderr is 0 and they differ, 0 when equal; NaN when
   // either is unknown.
   [[nodiscard]] double z() const;

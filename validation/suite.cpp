@@ -268,6 +268,15 @@ SuiteResult run_suite(const std::vector<Scenario>& scenarios, const Simulator& s
       result.summary_figures.push_back(std::move(f));
     }
   }
+  // A name in `only` that selects nothing is a typo, not an empty suite.
+  for (const auto& name : options.only) {
+    bool found = false;
+    for (const auto& s : scenarios)
+      for (const auto& v : s.variants(options.tier)) found = found || s.name == name || v.name == name;
+    if (!found)
+      throw ScenarioError(fmt::format("no scenario or variant called \"{}\" in the {} tier (haff validate --list)",
+                                      name, to_string(options.tier)));
+  }
   result.tolerances = assign_tolerances(result.checks, options.suite_false_alarm);
   result.wall_s = seconds_since(t_suite);
   return result;

@@ -1,5 +1,7 @@
 // `haff validate`: run the validation scenarios of a tier, compare every measurement with its
 // kinetic-theory prediction, write the report (docs/validation.md).
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -10,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "app/commands/commands.hpp"
+#include "md/config/serialise.hpp"
 #include "validation/reference.hpp"
 #include "validation/report.hpp"
 #include "validation/scenario.hpp"
@@ -37,6 +40,7 @@ struct ValidateCli {
   bool no_plots = false;
   std::string figure_formats = "png,pdf";
   bool list = false;
+  std::string write_configs;
   bool quiet = false;
   std::string reference;
   std::string write_reference;
@@ -93,13 +97,16 @@ std::string command_line(const ValidateCli& cli) {
 }
 
 void print_list(const std::vector<v::Scenario>& scenarios, v::Tier tier, const v::Simulator& sim,
-                const std::vector<std::string>& extra) {
+                const std::vector<std::string>& extra, const std::vector<std::string>& only) {
   double total = 0;
   std::cout << fmt::format("{:<44} {:>8} {:>5} {:>8} {:>12}  {}\n",
                            "variant (" + std::string(v::to_string(tier)) + " tier)", "N", "R", "tau_max", "collisions",
                            "status");
   for (const auto& s : scenarios)
     for (const auto& var : s.variants(tier)) {
+      if (!only.empty() && std::find(only.begin(), only.end(), s.name) == only.end() &&
+          std::find(only.begin(), only.end(), var.name) == only.end())
+        continue;
       std::string status = "runs";
       const auto missing = sim.missing(s.requires_);
       if (!missing.empty()) {
@@ -152,7 +159,38 @@ int validate_command(const ValidateCli& cli) {
   std::vector<std::string> extra = cli.sets;
   if (cli.threads) extra.push_back(fmt::format("ensemble.threads={}", cli.threads));
   if (cli.list) {
-    print_list(scenarios, tier, sim, extra);
+    print_list(scenarios, tier, sim, extra, cli.only);
+    return 0;
+  }
+  if (!cli.write_configs.empty()) {
+    // The tier's resolved configurations, for running them elsewhere (e.g. `mpirun haff run` on a
+    // cluster for the full tier) and evaluating the results with --results.
+    std::filesystem::create_directories(cli.write_configs);
+    std::size_t written = 0;
+    for (const auto& s : scenarios)
+      for (const auto& var : s.variants(tier)) {
+        if (!cli.only.empty() && std::find(cli.only.begin(), cli.only.end(), s.name) == cli.only.end() &&
+            std::find(cli.only.begin(), cli.only.end(), var.name) == cli.only.end())
+          continue;
+        auto overrides = extra;
+        overrides.push_back("output.path=" + v::safe_name(var.name) + ".h5");
+        md::config::RunConfig c;
+        try {
+          c = s.configuration(var, overrides).config;
+        } catch (const std::exception& e) {
+          std::cerr << "haff validate: " << var.name << ": not written (" << e.what() << ")\n";
+          continue;
+        }
+        const auto file = std::filesystem::path(cli.write_configs) / (v::safe_name(var.name) + ".toml");
+        std::ofstream(file) << "# " << var.name << " (" << cli.tier
+                            << " tier), written by haff validate --write-configs\n"
+                            << md::config::to_toml(c);
+        ++written;
+      }
+    std::cout << fmt::format(
+        "{} configurations written to {}; run each with `haff run FILE` (mpirun for many ranks) in "
+        "that directory, then `haff validate --tier {} --results {}`\n",
+        written, cli.write_configs, cli.tier, cli.write_configs);
     return 0;
   }
   const std::string report_dir = cli.report.empty() ? "out/validation/" + cli.tier : cli.report;
@@ -242,6 +280,9 @@ void register_validate(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--list", cli->list, "List the tier's scenarios, sizes and estimated collisions, and exit");
   cmd->add_flag("-q,--quiet", cli->quiet, "No progress lines on stderr");
+  cmd->add_option("--write-configs", cli->write_configs,
+                  "Write the tier's resolved run configurations to this directory (to run them with haff run, e.g. "
+                  "under MPI, and evaluate with --results), and exit");
   cmd->add_option("--reference", cli->reference,
                   "Compare the measurements with this statistical reference (data/reference/<tier>.json) if it exists");
   cmd->add_option("--write-reference", cli->write_reference, "Write this run's measurements as a new reference");

@@ -182,6 +182,12 @@ TEST(Pipeline, StoredResultsGiveTheSameMeasurements) {
   std::filesystem::remove_all(opts.results_directory);
 }
 
+TEST(Pipeline, ANameThatSelectsNothingIsAnError) {
+  auto opts = subset();
+  opts.only = {"free_cooling_3D"};
+  EXPECT_THROW(run_suite(load_scenarios(scenario_dir), synthetic_simulator(), opts), ScenarioError);
+}
+
 TEST(Pipeline, Base64) {
   EXPECT_EQ(base64(""), "");
   EXPECT_EQ(base64("f"), "Zg==");
