@@ -1,11 +1,14 @@
 # The one command-line tool, `haff`, with subcommands run, theory, validate, bench, merge, info.
 add_executable(haff
   main.cpp
+  commands/bench.cpp
+  commands/bench_dt_study.cpp
+  commands/bench_thermostat.cpp
   commands/info.cpp
   commands/merge.cpp
   commands/run.cpp
   commands/run_simulation.cpp
-  commands/pending.cpp
+  commands/run_ranks.cpp
   commands/theory.cpp
   commands/theory_common.cpp
   commands/theory_steady.cpp
@@ -22,4 +25,5 @@ target_link_libraries(haff PRIVATE haff::validation haff::md haff::theory CLI11:
                                    nlohmann_json::nlohmann_json haff::build_flags)
 if(HAFF_HAVE_MPI)
   target_compile_definitions(haff PRIVATE HAFF_HAVE_MPI=1)
+  target_link_libraries(haff PRIVATE MPI::MPI_CXX)
 endif()

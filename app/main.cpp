@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   haff::app::register_run(app);
   haff::app::register_theory(app);
   haff::app::register_validate(app);
-  haff::app::register_pending(app, {"bench"});
+  haff::app::register_bench(app);
   haff::app::register_merge(app);
 
   try {

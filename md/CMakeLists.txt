@@ -3,9 +3,9 @@
 # with target_sources(haff_md ...) in its own CMakeLists.txt.
 add_library(haff_md
   box.cpp
-  calendar.cpp
   cells.cpp
   engine.cpp
+  simulation.cpp
 )
 add_library(haff::md ALIAS haff_md)
 target_include_directories(haff_md PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

@@ -2,8 +2,6 @@
 // Each subcommand of `haff` registers itself on the top-level CLI11 app.
 
 #include <CLI/CLI.hpp>
-#include <initializer_list>
-#include <string_view>
 
 namespace haff::app {
 
@@ -14,8 +12,7 @@ void register_merge(CLI::App& app);
 void register_validate(CLI::App& app);
 // `haff theory` and its subcommands (app/commands/theory*.cpp).
 void register_theory(CLI::App& app);
-// Subcommands whose implementation is not part of this build yet: they say so and exit 2.
-// Registered by name so that main.cpp keeps the canonical order of `haff --help`.
-void register_pending(CLI::App& app, std::initializer_list<std::string_view> names);
+// `haff bench` and its subcommands (app/commands/bench*.cpp).
+void register_bench(CLI::App& app);
 
 }  // namespace haff::app

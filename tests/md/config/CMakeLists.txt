@@ -20,6 +20,3 @@ add_test(NAME app.run_check_bad_value_names_key
                  ${CMAKE_SOURCE_DIR}/data/configs/free_cooling_quick.toml --check --set production.r=1.3)
 set_tests_properties(app.run_check_bad_value_names_key PROPERTIES LABELS app
   PASS_REGULAR_EXPRESSION "production\\.r = 1\\.3 is outside \\(0, 1\\] \\(--set\\)")
-add_test(NAME app.run_without_engine_says_so COMMAND haff run ${CMAKE_SOURCE_DIR}/data/configs/free_cooling_quick.toml)
-set_tests_properties(app.run_without_engine_says_so PROPERTIES LABELS app
-  PASS_REGULAR_EXPRESSION "cannot simulate yet")
