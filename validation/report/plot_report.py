@@ -54,6 +54,9 @@ def draw(fig_data, synthetic, out_dir, formats=("png", "pdf")):
             ax.axvline(v, color="0.6", ls=":", lw=1)
     if xscale == "symlog":
         ax.set_xscale("symlog", linthresh=1.0)
+        xs_all = [x for s in fig_data["series"] for x in s["x"] if finite(x)]
+        if xs_all and min(xs_all) >= 0:
+            ax.set_xlim(left=0)  # no empty negative decade in front of a grid that starts at 0
     elif drawn:
         ax.set_xscale(xscale)
     if yscale == "symlog":
