@@ -7,6 +7,8 @@
 
 #include "md/config/serialise.hpp"
 #include "md/io/h5md.hpp"
+#include "md/run/engine_types.hpp"
+#include "md/run/ensemble.hpp"
 
 namespace haff::validation {
 
@@ -21,14 +23,18 @@ Simulator edmd_simulator() {
   Simulator s;
   s.name = "edmd";
   s.description =
-      "event-driven molecular dynamics; the ensemble runner (md/run) is not part of this build yet, so no scenario "
-      "can be simulated";
-  // When md/run/ensemble.hpp is merged:
-  //   s.capabilities = {capability::edmd};
-  //   s.simulate = [](const md::config::RunConfig& c) { return md::run::run_ensemble(c).results; };
-  //   s.unavailable = [](const md::config::RunConfig& c) -> std::optional<std::string> {
-  //     try { md::run::check_available(c); return std::nullopt; }
-  //     catch (const md::run::Unavailable& e) { return std::string(e.what()); } };
+      "event-driven molecular dynamics of inelastic hard spheres/disks (md/engine.hpp), ensembles through the run "
+      "driver (md/run/ensemble.hpp)";
+  s.capabilities = {capability::edmd, capability::white_noise, capability::white_noise_poisson};
+  s.simulate = [](const md::config::RunConfig& c) { return md::run::run_ensemble(c).results; };
+  s.unavailable = [](const md::config::RunConfig& c) -> std::optional<std::string> {
+    try {
+      md::run::check_available(c);
+      return std::nullopt;
+    } catch (const md::run::Unavailable& e) {
+      return std::string(e.what());
+    }
+  };
   return s;
 }
 

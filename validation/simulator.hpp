@@ -3,9 +3,6 @@
 // configuration into ensemble results (per-realisation records of every series the
 // configuration asks for, md/io/results.hpp) and says which capabilities it has. A scenario
 // that requires a capability the simulator lacks is skipped with "skipped: not in this build".
-//
-// Plugging the ensemble runner in (md/run/ensemble.hpp) is one line in edmd_simulator():
-//     return {"edmd", {capability::edmd, ...}, [](const auto& c) { return md::run::run_ensemble(c).results; }};
 
 #include <functional>
 #include <optional>
@@ -41,8 +38,7 @@ struct Simulator {
   [[nodiscard]] std::vector<std::string> missing(const std::vector<std::string>& required) const;
 };
 
-// The event-driven simulator of this build. Until the ensemble runner is merged it has no
-// capabilities (every scenario is skipped, saying so).
+// The event-driven simulator of this build: md::run::run_ensemble with the engine's thermostats.
 Simulator edmd_simulator();
 
 // Results read back from H5MD files written earlier (haff run, or `haff validate --save-results`):

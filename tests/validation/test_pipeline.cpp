@@ -69,8 +69,18 @@ TEST(Pipeline, AnInjectedErrorFailsTheSuite) {
   EXPECT_TRUE(vacf_failed);
 }
 
-TEST(Pipeline, ThisBuildsSimulatorSkipsEverythingWithAReason) {
-  const auto suite = run_suite(load_scenarios(scenario_dir), edmd_simulator(), SuiteOptions{});
+TEST(Pipeline, ThisBuildsSimulatorSkipsOnlyWhatItLacks) {
+  // Running the EDMD scenarios is the quick tier's job (ctest label validation); here only
+  // the capability test: every scenario needing a solver this build lacks is skipped, saying so.
+  const auto sim = edmd_simulator();
+  ASSERT_TRUE(sim.simulate);
+  std::vector<std::string> lacking;
+  for (const auto& s : load_scenarios(scenario_dir))
+    if (!sim.missing(s.requires_).empty()) lacking.push_back(s.name);
+  if (lacking.empty()) GTEST_SKIP() << "this build runs every scenario";
+  auto opts = subset();
+  opts.only = lacking;
+  const auto suite = run_suite(load_scenarios(scenario_dir), sim, opts);
   EXPECT_FALSE(suite.failed());
   ASSERT_FALSE(suite.checks.empty());
   for (const auto& c : suite.checks) {
