@@ -7,9 +7,9 @@ haff_add_gtest(haff-test-validation-statistical
   LIBS haff::validation GSL::gsl
   LABELS statistical)
 
-# The quick tier, as `make test` runs it (label validation). Until the ensemble runner is part of
-# the build every scenario is reported as skipped; the run still loads and checks every scenario
-# file and writes the report.
+# The quick tier, as `make test` runs it (label validation): every scenario this build can run is
+# simulated (about 2 minutes on 2 cores); the test fails when a check fails (haff validate's exit
+# status). Its report is what the browser test renders and what the regression test compares.
 add_test(NAME validation.quick
          COMMAND haff validate --tier quick --threads 2 --report ${CMAKE_BINARY_DIR}/validation-quick -q)
 set_tests_properties(validation.quick PROPERTIES LABELS validation TIMEOUT 600 FIXTURES_SETUP validation_quick)
@@ -28,9 +28,11 @@ add_test(NAME validation.failing_check_fails
                  --no-plots -q --report ${CMAKE_BINARY_DIR}/validation-failing)
 set_tests_properties(validation.failing_check_fails PROPERTIES LABELS validation WILL_FAIL TRUE)
 
-# The report renders in a real browser (Debian's chromium, headless) with its figures decoded.
+# The quick tier's report renders in a real browser (Debian's chromium, headless) with its figures
+# decoded; skipped, saying so, where chromium is not installed.
 add_test(NAME validation.report_in_browser
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_report_in_browser.sh $<TARGET_FILE:haff>
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_report_in_browser.sh ${CMAKE_BINARY_DIR}/validation-quick
                  ${CMAKE_BINARY_DIR}/validation-browser)
-set_tests_properties(validation.report_in_browser PROPERTIES LABELS validation TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(validation.report_in_browser PROPERTIES LABELS validation TIMEOUT 300 SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED validation_quick)
 haff_add_subdirectories()

@@ -2,21 +2,23 @@
 # Renders a validation report in Debian's chromium, headless, and checks that the page loaded with
 # every figure decoded: a screenshot (a PNG with real content) and the DOM after load, in which
 # the report's own script records how many of its images decoded.
-# Usage: check_report_in_browser.sh HAFF WORKDIR
-# Exit 77 (ctest: skipped) only when chromium is not installed.
+# Usage: check_report_in_browser.sh REPORT_DIR WORKDIR
+# REPORT_DIR is a report written by `haff validate` with PNG figures (ctest passes the quick
+# tier's, build/validation-quick). Exit 77 (ctest: skipped) only when chromium is not installed.
 set -euo pipefail
-haff=$1 work=$2
+report=$1 work=$2
 chromium=${CHROMIUM:-/usr/bin/chromium}
 if [[ ! -x "$chromium" ]]; then
   echo "SKIP: $chromium is not installed (scripts/install-deps.sh installs it)"
   exit 77
 fi
+if [[ ! -f "$report/report.html" ]]; then
+  echo "no report $report/report.html: the quick tier (ctest validation.quick) did not write one" >&2
+  exit 1
+fi
 rm -rf "$work"
 mkdir -p "$work"
-# A synthetic report (this build cannot simulate yet) with figures of every kind of scenario.
-"$haff" validate --tier quick --simulator synthetic --only free_cooling_3d --only "elastic_equilibrium_3d[phi=0.1]" \
-  --only free_cooling_3d_clustering --only dsmc_maxwell_model --figure-formats png -q --report "$work/report" > "$work/validate.log"
-page="file://$(cd "$work/report" && pwd)/report.html"
+page="file://$(cd "$report" && pwd)/report.html"
 flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking
        --disable-component-update --disable-sync --disable-extensions --hide-scrollbars
        --user-data-dir="$work/profile" --virtual-time-budget=15000 --window-size=1280,2400)
@@ -24,13 +26,14 @@ timeout 180 "$chromium" "${flags[@]}" --screenshot="$work/screenshot.png" "$page
   echo "chromium --screenshot failed:" >&2; cat "$work/chromium-screenshot.log" >&2; exit 1; }
 timeout 180 "$chromium" "${flags[@]}" --dump-dom "$page" > "$work/dom.html" 2> "$work/chromium-dom.log" || {
   echo "chromium --dump-dom failed:" >&2; cat "$work/chromium-dom.log" >&2; exit 1; }
-/usr/bin/python3 - "$work" <<'PY'
+/usr/bin/python3 - "$work" "$report" <<'PY'
 import pathlib, re, sys
 work = pathlib.Path(sys.argv[1])
+report = pathlib.Path(sys.argv[2])
 dom = (work / "dom.html").read_text()
 m_total = re.search(r'data-images-total="(\d+)"', dom)
 m_decoded = re.search(r'data-images-decoded="(\d+)"', dom)
-pngs = len(list((work / "report" / "figures").glob("*.png")))
+pngs = len(list((report / "figures").glob("*.png")))
 if not (m_total and m_decoded):
     sys.exit("the page's load handler did not run: no data-images-* attributes in the DOM")
 total, decoded = int(m_total.group(1)), int(m_decoded.group(1))
