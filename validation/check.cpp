@@ -100,6 +100,20 @@ nlohmann::json to_json(const Check& c) {
           {"note", c.note}};
 }
 
+nlohmann::json summary_entry(const Check& c) {
+  const auto full = to_json(c);
+  nlohmann::json out;
+  for (const char* key : {"name", "observable", "measured", "stderr", "predicted", "tolerance", "z", "status"})
+    out[key] = full.at(key);
+  return out;
+}
+
+nlohmann::json details_entry(const Check& c) {
+  auto full = to_json(c);
+  for (const char* key : {"observable", "measured", "stderr", "predicted", "tolerance", "z", "status"}) full.erase(key);
+  return full;
+}
+
 Check skipped_check(std::string name, std::string scenario, std::string observable, std::string reason) {
   Check c;
   c.name = std::move(name);

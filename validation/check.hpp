@@ -79,6 +79,11 @@ const char* to_string(Distribution d);
 // details (scenario, estimator, prediction, distribution, dof, k, false_alarm, model terms, note).
 // Non-finite numbers are written as null.
 nlohmann::json to_json(const Check& c);
+// The eight summary keys only (name, observable, measured, stderr, predicted, tolerance, z,
+// status), for the `checks` list of summary.json, and the rest (name plus the details) for its
+// parallel `details` list.
+nlohmann::json summary_entry(const Check& c);
+nlohmann::json details_entry(const Check& c);
 
 // A check that the build could not evaluate because its scenario was skipped.
 Check skipped_check(std::string name, std::string scenario, std::string observable, std::string reason);

@@ -34,10 +34,23 @@ std::vector<ReferenceEntry> measurements_of(const SuiteResult& suite) {
 std::vector<ReferenceEntry> measurements_of(const nlohmann::json& summary) {
   if (!summary.contains("checks") || !summary["checks"].is_array())
     throw std::invalid_argument("not a validation summary: no list \"checks\"");
+  // The degrees of freedom are in the parallel `details` list; skipped checks in `skipped`.
+  std::map<std::string, double> dof;
+  if (summary.contains("details") && summary["details"].is_array())
+    for (const auto& d : summary["details"]) dof[d.at("name").get<std::string>()] = read_number(d, "dof");
   std::vector<ReferenceEntry> out;
-  for (const auto& c : summary["checks"])
-    out.push_back(ReferenceEntry{c.at("name").get<std::string>(), c.value("observable", ""), read_number(c, "measured"),
-                                 read_number(c, "stderr"), read_number(c, "dof"), c.value("status", "") == "skipped"});
+  for (const auto& c : summary["checks"]) {
+    const auto name = c.at("name").get<std::string>();
+    const auto it = dof.find(name);
+    out.push_back(ReferenceEntry{name, c.value("observable", ""), read_number(c, "measured"), read_number(c, "stderr"),
+                                 it == dof.end() ? std::numeric_limits<double>::quiet_NaN() : it->second,
+                                 c.value("status", "") == "skipped"});
+  }
+  if (summary.contains("skipped") && summary["skipped"].is_array())
+    for (const auto& c : summary["skipped"])
+      out.push_back(ReferenceEntry{c.at("name").get<std::string>(), c.value("observable", ""),
+                                   std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                                   std::numeric_limits<double>::quiet_NaN(), true});
   return out;
 }
 

@@ -346,10 +346,25 @@ std::string html(const SuiteResult& s, const ReportOptions& o, const ReportFiles
   return h.str();
 }
 
-nlohmann::json check_list(const std::vector<Check>& checks) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& c : checks) a.push_back(to_json(c));
-  return a;
+// summary.json's lists: `checks` holds the evaluated checks (status pass, fail or deviation)
+// with exactly the eight summary keys, `details` the rest of each, in the same order, and
+// `skipped` the checks this build could not run, with the reason.
+struct CheckLists {
+  nlohmann::json checks = nlohmann::json::array();
+  nlohmann::json details = nlohmann::json::array();
+  nlohmann::json skipped = nlohmann::json::array();
+};
+CheckLists check_lists(const std::vector<Check>& checks) {
+  CheckLists l;
+  for (const auto& c : checks) {
+    if (c.status() == Status::skipped) {
+      l.skipped.push_back({{"name", c.name}, {"scenario", c.scenario}, {"observable", c.observable}, {"note", c.note}});
+      continue;
+    }
+    l.checks.push_back(summary_entry(c));
+    l.details.push_back(details_entry(c));
+  }
+  return l;
 }
 
 }  // namespace
@@ -433,11 +448,17 @@ nlohmann::json summary_json(const SuiteResult& s, const ReportOptions& o) {
                      {"fail", status_meaning(Status::fail)},
                      {"deviation", status_meaning(Status::deviation)},
                      {"skipped", status_meaning(Status::skipped)}}},
-                   {"scenarios", scenarios},
-                   {"checks", check_list(s.checks)}};
+                   {"scenarios", scenarios}};
+  auto lists = check_lists(s.checks);
+  j["checks"] = std::move(lists.checks);
+  j["details"] = std::move(lists.details);
+  j["skipped"] = std::move(lists.skipped);
   if (!o.regression.empty()) {
+    auto r = check_lists(o.regression);
     j["regression_reference"] = o.regression_reference;
-    j["regression"] = check_list(o.regression);
+    j["regression"] = std::move(r.checks);
+    j["regression_details"] = std::move(r.details);
+    j["regression_skipped"] = std::move(r.skipped);
   }
   return j;
 }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 
 #include <unistd.h>
 
@@ -103,10 +104,22 @@ TEST(Pipeline, ReportFilesAndSummaryKeys) {
     EXPECT_TRUE(std::filesystem::exists(f));
   std::ifstream in(files.summary);
   const auto j = nlohmann::json::parse(in);
+  // `checks`: exactly the eight summary keys, status pass, fail or deviation; the details in a
+  // parallel list, the checks this build cannot run in `skipped`.
   ASSERT_TRUE(j["checks"].is_array());
-  for (const auto& c : j["checks"])
-    for (const char* key : {"name", "observable", "measured", "stderr", "predicted", "tolerance", "z", "status"})
-      EXPECT_TRUE(c.contains(key)) << key;
+  ASSERT_FALSE(j["checks"].empty());
+  const std::set<std::string> keys{"name", "observable", "measured", "stderr", "predicted", "tolerance", "z", "status"};
+  for (const auto& c : j["checks"]) {
+    std::set<std::string> have;
+    for (const auto& [k, value] : c.items()) have.insert(k);
+    EXPECT_EQ(have, keys);
+    const auto status = c["status"].get<std::string>();
+    EXPECT_TRUE(status == "pass" || status == "fail" || status == "deviation") << status;
+  }
+  ASSERT_EQ(j["details"].size(), j["checks"].size());
+  for (std::size_t i = 0; i < j["checks"].size(); ++i) EXPECT_EQ(j["details"][i]["name"], j["checks"][i]["name"]);
+  ASSERT_TRUE(j["skipped"].is_array());
+  for (const auto& c : j["skipped"]) EXPECT_FALSE(c["note"].get<std::string>().empty());
   EXPECT_TRUE(j["synthetic"].get<bool>());
   EXPECT_FALSE(j["failed"].get<bool>());
   // The HTML is self-contained: no external resource of any kind.
