@@ -10,7 +10,6 @@ add_executable(haff
   commands/run.cpp
   commands/run_simulation.cpp
   commands/run_ranks.cpp
-  commands/pending.cpp
   commands/theory.cpp
   commands/theory_common.cpp
   commands/theory_steady.cpp
@@ -19,6 +18,7 @@ add_executable(haff
   commands/theory_a2.cpp
   commands/theory_stability.cpp
   commands/theory_table.cpp
+  commands/validate.cpp
 )
 add_dependencies(haff haff_git_commit)
 target_include_directories(haff PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
