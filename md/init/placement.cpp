@@ -27,11 +27,16 @@ std::vector<Vec<D>> random_placement(const Box<D>& box, std::size_t n, double si
                     "initial.placement = \"lattice\"",
                     phi, max_random_packing_fraction<D>, D));
   // Grid of cells with edge >= sigma: an overlap can only involve the 3^D cells around a point.
+  // The edge is also at least the mean spacing (V/n)^(1/D), so the grid never has more cells than
+  // particles (tiny spheres in a big box would otherwise ask for a grid that cannot be allocated).
+  double volume = 1.0;
+  for (int k = 0; k < D; ++k) volume *= box.edge[k];
+  const double edge = std::max(sigma, std::pow(volume / static_cast<double>(std::max<std::size_t>(n, 1)), 1.0 / D));
   std::array<std::int64_t, D> count;
   std::array<double, D> inv;
   std::int64_t total = 1;
   for (int k = 0; k < D; ++k) {
-    count[k] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(box.edge[k] / sigma)));
+    count[k] = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(box.edge[k] / edge)));
     inv[k] = static_cast<double>(count[k]) / box.edge[k];
     total *= count[k];
   }

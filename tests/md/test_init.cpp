@@ -36,6 +36,15 @@ TEST(RandomPlacement, NoOverlapsInsideTheBox) {
   EXPECT_GE(min_distance<2>(box2, random_placement<2>(box2, 500, 1.0, 3, 0)), 1.0);
 }
 
+TEST(RandomPlacement, TinySpheresInABigBoxNeedOnlyAGridOfAboutNCells) {
+  // Diameter 0.05 at n = 0.02: a grid of sigma-sized cells would have 3x10^10 cells. The grid's
+  // edge is also at least the mean spacing, so this places 10^5 spheres at once; the positions
+  // must still respect the diameter (checked on a smaller system, the O(N^2) check).
+  const auto big = cubic_box_for_density<3>(100000, 0.02);
+  EXPECT_EQ(random_placement<3>(big, 100000, 0.05, 1, 0).size(), 100000u);
+  const auto box = cubic_box_for_density<3>(600, 2.0);  // sigma 0.5 below the mean spacing 0.79
+  EXPECT_GE(min_distance<3>(box, random_placement<3>(box, 600, 0.5, 4, 0)), 0.5);
+}
 TEST(RandomPlacement, RefusesTooDenseWithAClearError) {
   const double n = number_density_for_packing_fraction<3>(0.45, 1.0);
   const auto box = cubic_box_for_density<3>(1000, n);
