@@ -19,13 +19,14 @@ std::vector<std::string> Simulator::missing(const std::vector<std::string>& requ
   return out;
 }
 
-Simulator edmd_simulator() {
+Simulator solver_simulator() {
   Simulator s;
-  s.name = "edmd";
+  s.name = "haff";
   s.description =
-      "event-driven molecular dynamics of inelastic hard spheres/disks (md/engine.hpp), ensembles through the run "
-      "driver (md/run/ensemble.hpp)";
-  s.capabilities = {capability::edmd, capability::white_noise, capability::white_noise_poisson};
+      "the solver system.solver names, ensembles through the run driver (md/run/ensemble.hpp): event-driven "
+      "molecular dynamics of inelastic hard spheres/disks (md/engine.hpp) or DSMC of the homogeneous "
+      "Boltzmann-Enskog equation (md/dsmc/)";
+  s.capabilities = {capability::edmd, capability::dsmc, capability::white_noise, capability::white_noise_poisson};
   s.simulate = [](const md::config::RunConfig& c) { return md::run::run_ensemble(c).results; };
   s.unavailable = [](const md::config::RunConfig& c) -> std::optional<std::string> {
     try {

@@ -26,7 +26,7 @@ inline constexpr const char* white_noise_poisson = "thermostat.white_noise_poiss
 }  // namespace capability
 
 struct Simulator {
-  std::string name;  // shown in the report, e.g. "edmd", "synthetic", "stored results"
+  std::string name;  // shown in the report, e.g. "haff", "synthetic", "stored results"
   std::set<std::string> capabilities;
   Simulate simulate;       // empty: nothing can run
   bool synthetic = false;  // data drawn around the theory: a self-test of the harness only
@@ -38,8 +38,9 @@ struct Simulator {
   [[nodiscard]] std::vector<std::string> missing(const std::vector<std::string>& required) const;
 };
 
-// The event-driven simulator of this build: md::run::run_ensemble with the engine's thermostats.
-Simulator edmd_simulator();
+// This build's solvers: md::run::run_ensemble runs EDMD or DSMC as the configuration's
+// system.solver says, with the thermostats both share.
+Simulator solver_simulator();
 
 // Results read back from H5MD files written earlier (haff run, or `haff validate --save-results`):
 // the configuration's output.path, resolved against `directory`. The file's stored configuration

@@ -31,7 +31,7 @@ struct ValidateCli {
   std::string scenarios = std::string(HAFF_SOURCE_DIR) + "/validation/scenarios";
   std::string plot_script = std::string(HAFF_SOURCE_DIR) + "/validation/report/plot_report.py";
   std::vector<std::string> only;
-  std::string simulator = "edmd";
+  std::string simulator = "haff";
   std::string results;
   bool save_results = false;
   int threads = 0;
@@ -57,7 +57,7 @@ v::Simulator choose_simulator(const ValidateCli& cli) {
   if (!cli.results.empty())
     return v::stored_results_simulator(cli.results, {v::capability::edmd, v::capability::dsmc,
                                                      v::capability::white_noise, v::capability::white_noise_poisson});
-  if (cli.simulator == "edmd") return v::edmd_simulator();
+  if (cli.simulator == "haff" || cli.simulator == "edmd") return v::solver_simulator();  // edmd: the old name
   if (cli.simulator == "synthetic") {
     v::SyntheticOptions o;
     const std::map<std::string, double*> biases{{"cooling_rate", &o.cooling_rate_bias},
@@ -78,14 +78,14 @@ v::Simulator choose_simulator(const ValidateCli& cli) {
     }
     return v::synthetic_simulator(o);
   }
-  throw std::invalid_argument("--simulator " + cli.simulator + ": use edmd or synthetic");
+  throw std::invalid_argument("--simulator " + cli.simulator + ": use haff or synthetic");
 }
 
 std::string command_line(const ValidateCli& cli) {
   std::string s = "haff validate --tier " + cli.tier;
   if (!cli.report.empty()) s += " --report " + cli.report;
   for (const auto& o : cli.only) s += " --only " + o;
-  if (cli.simulator != "edmd") s += " --simulator " + cli.simulator;
+  if (cli.simulator != "haff") s += " --simulator " + cli.simulator;
   for (const auto& b : cli.synthetic_bias) s += " --synthetic-bias " + b;
   if (!cli.results.empty()) s += " --results " + cli.results;
   if (cli.threads) s += fmt::format(" --threads {}", cli.threads);
@@ -260,10 +260,10 @@ void register_validate(CLI::App& app) {
   cmd->add_option("--plot-script", cli->plot_script, "The matplotlib script that draws the figures")
       ->capture_default_str();
   cmd->add_option("--only", cli->only, "Run only these scenarios or variants (repeatable)");
-  cmd->add_option(
-         "--simulator", cli->simulator,
-         "edmd (this build's event-driven simulator) or synthetic (data drawn around the theory: a self-test of "
-         "the harness, marked as such in the report)")
+  cmd->add_option("--simulator", cli->simulator,
+                  "haff (this build's solvers: EDMD or DSMC as each scenario's system.solver says; edmd is accepted as "
+                  "the old name) or synthetic (data drawn around the theory: a self-test of "
+                  "the harness, marked as such in the report)")
       ->capture_default_str();
   cmd->add_option("--synthetic-bias", cli->synthetic_bias,
                   "With --simulator synthetic: inject a systematic error NAME=VALUE (cooling_rate, vacf_rate, "

@@ -73,7 +73,7 @@ TEST(Pipeline, AnInjectedErrorFailsTheSuite) {
 TEST(Pipeline, ThisBuildsSimulatorSkipsOnlyWhatItLacks) {
   // Running the EDMD scenarios is the quick tier's job (ctest label validation); here only
   // the capability test: every scenario needing a solver this build lacks is skipped, saying so.
-  const auto sim = edmd_simulator();
+  const auto sim = solver_simulator();
   ASSERT_TRUE(sim.simulate);
   std::vector<std::string> lacking;
   for (const auto& s : load_scenarios(scenario_dir))
