@@ -10,6 +10,7 @@ add_library(haff_validation
   finite_size.cpp
   figure.cpp
   suite.cpp
+  solver_comparison.cpp
   report.cpp
   reference.cpp
   synthetic.cpp

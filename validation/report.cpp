@@ -154,6 +154,46 @@ void md_checks_table(std::ostringstream& o, const std::vector<Check>& checks, co
   }
 }
 
+// Theory and both solvers side by side, one row per observable and variant (Scenario::compare).
+void md_comparisons(std::ostringstream& m, const SuiteResult& s) {
+  if (s.comparisons.empty()) return;
+  m << "\n## Theory, DSMC and EDMD side by side\n\n"
+       "The same observable from two solvers at the same d, n, r and thermostat. Theory is the first-Sonine "
+       "prediction at each run's N; the difference's prediction carries only the finite-N terms, so its z is what "
+       "velocity correlations and clustering (absent from DSMC) do. Reported as measured deviations.\n\n";
+  m << "| observable | variant | theory (a) | a | theory (b) | b | a − b | predicted a − b | z |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& c : s.comparisons) {
+    const auto& d = s.checks[c.check];
+    m << "| " << md_cell(c.check_id) << " | " << md_cell(c.label) << " | " << num(c.predicted_a) << " | "
+      << fmt::format("{} {} (N = {})", c.solver_a, plus_minus(c.measured_a, c.stderr_a), c.N_a) << " | "
+      << num(c.predicted_b) << " | "
+      << fmt::format("{} {} (N = {})", c.solver_b, plus_minus(c.measured_b, c.stderr_b), c.N_b) << " | "
+      << plus_minus(d.measured, d.stderr_) << " | " << num(d.predicted) << " | " << num(d.z()) << " |\n";
+  }
+}
+
+void html_comparisons(std::ostringstream& h, const SuiteResult& s) {
+  if (s.comparisons.empty()) return;
+  h << "<h2>Theory, DSMC and EDMD side by side</h2>\n<p>The same observable from two solvers at the same d, n, r "
+       "and thermostat. Theory is the first-Sonine prediction at each run's N; the difference's prediction carries "
+       "only the finite-N terms, so its z is what velocity correlations and clustering (absent from DSMC) do. "
+       "Reported as measured deviations.</p>\n";
+  h << "<table><tr><th>observable</th><th>variant</th><th>theory (a)</th><th>a</th><th>theory (b)</th><th>b</th>"
+       "<th>a − b</th><th>predicted a − b</th><th>z</th></tr>\n";
+  for (const auto& c : s.comparisons) {
+    const auto& d = s.checks[c.check];
+    h << "<tr class=\"deviation\"><td><code>" << html_escape(c.check_id) << "</code></td><td>" << html_escape(c.label)
+      << "</td><td>" << html_escape(num(c.predicted_a)) << "</td><td>"
+      << html_escape(fmt::format("{} {} (N = {})", c.solver_a, plus_minus(c.measured_a, c.stderr_a), c.N_a))
+      << "</td><td>" << html_escape(num(c.predicted_b)) << "</td><td>"
+      << html_escape(fmt::format("{} {} (N = {})", c.solver_b, plus_minus(c.measured_b, c.stderr_b), c.N_b))
+      << "</td><td>" << html_escape(plus_minus(d.measured, d.stderr_)) << "</td><td>" << html_escape(num(d.predicted))
+      << "</td><td>" << html_escape(num(d.z())) << "</td></tr>\n";
+  }
+  h << "</table>\n";
+}
+
 std::string markdown(const SuiteResult& s, const ReportOptions& o, const ReportFiles& files) {
   std::ostringstream m;
   const auto counts = s.counts();
@@ -186,6 +226,7 @@ std::string markdown(const SuiteResult& s, const ReportOptions& o, const ReportF
     for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
     md_checks_table(m, o.regression, idx);
   }
+  md_comparisons(m, s);
   for (const auto& f : s.summary_figures)
     m << "\n![" << f.title << "](figures/" << f.id << ".png)\n\n*" << f.caption << "*\n";
   m << "\n## Scenarios\n";
@@ -298,6 +339,7 @@ std::string html(const SuiteResult& s, const ReportOptions& o, const ReportFiles
     for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
     html_checks_table(h, o.regression, idx);
   }
+  html_comparisons(h, s);
   for (const auto& f : s.summary_figures) html_figure(h, f, o.directory);
   h << "<h2>Scenarios</h2>\n";
   for (const auto* vp : report_order(s)) {

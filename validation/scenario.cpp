@@ -12,7 +12,8 @@ namespace haff::validation {
 
 namespace {
 
-constexpr const char* allowed_validation_keys[] = {"title", "rationale", "requires", "tiers", "sweep", "checks"};
+constexpr const char* allowed_validation_keys[] = {"title", "rationale", "requires", "tiers",
+                                                   "sweep", "checks",    "compare"};
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) {
   throw ScenarioError(fmt::format("{}: {}", file.string(), what));
@@ -178,7 +179,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
         std::end(allowed_validation_keys))
       fail(file,
            fmt::format("unknown key validation.{}; [validation] allows: title, rationale, requires, tiers, sweep, "
-                       "checks",
+                       "checks, compare",
                        k.str()));
   s.title = required_string(v, "title", file, "validation");
   s.rationale = required_string(v, "rationale", file, "validation");
@@ -189,6 +190,24 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
       if (!e.is_string()) fail(file, "validation.requires must be an array of strings");
       s.requires_.emplace_back(*e.value<std::string>());
     }
+  }
+
+  if (const auto* cmp = v.get("compare")) {
+    const auto* t = cmp->as_table();
+    if (!t) fail(file, "validation.compare must be a table with scenario and checks");
+    for (const auto& [k, node] : *t)
+      if (k.str() != "scenario" && k.str() != "checks")
+        fail(file, fmt::format("unknown key validation.compare.{}; allowed: scenario, checks", k.str()));
+    Comparison c;
+    c.scenario = required_string(*t, "scenario", file, "validation.compare");
+    const auto* ids = t->get("checks");
+    if (!ids || !ids->is_array() || ids->as_array()->empty())
+      fail(file, "validation.compare.checks must be a non-empty array of check ids");
+    for (const auto& e : *ids->as_array()) {
+      if (!e.is_string()) fail(file, "validation.compare.checks must be an array of strings");
+      c.checks.emplace_back(*e.value<std::string>());
+    }
+    s.compare = std::move(c);
   }
 
   const auto* tiers = v.get("tiers");

@@ -71,6 +71,15 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The same observables measured by another scenario that runs another solver on the same
+// physical system ([validation.compare]): scenario = "heated_steady_state", checks = ["a2", ...].
+// Variants are paired by their sweep label; the difference of the two measurements is reported
+// next to theory (solver_comparison.hpp).
+struct Comparison {
+  std::string scenario;
+  std::vector<std::string> checks;  // check ids both scenarios have
+};
+
 struct Scenario {
   std::string name;  // file stem
   std::filesystem::path file;
@@ -81,6 +90,7 @@ struct Scenario {
   std::map<Tier, std::vector<std::string>> tier_overrides;
   std::optional<Sweep> sweep;
   std::vector<CheckSpec> checks;
+  std::optional<Comparison> compare;
 
   [[nodiscard]] bool in_tier(Tier t) const { return tier_overrides.count(t) != 0; }
   [[nodiscard]] std::vector<Variant> variants(Tier t) const;

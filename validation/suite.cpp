@@ -1,5 +1,7 @@
 #include "validation/suite.hpp"
 
+#include "validation/solver_comparison.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -277,6 +279,7 @@ SuiteResult run_suite(const std::vector<Scenario>& scenarios, const Simulator& s
       throw ScenarioError(fmt::format("no scenario or variant called \"{}\" in the {} tier (haff validate --list)",
                                       name, to_string(options.tier)));
   }
+  compare_solvers(scenarios, result);
   result.tolerances = assign_tolerances(result.checks, options.suite_false_alarm);
   result.wall_s = seconds_since(t_suite);
   return result;

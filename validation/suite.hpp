@@ -58,6 +58,20 @@ struct VariantOutcome {
   std::vector<std::size_t> checks;  // indices into SuiteResult::checks
 };
 
+// One observable measured by two solvers on the same physical system (Scenario::compare), next
+// to theory: a of the compared scenario (e.g. EDMD), b of the scenario that asks (e.g. DSMC).
+struct SolverComparison {
+  std::string check_id;              // e.g. "a2"
+  std::string observable;            // e.g. "a2 = d/(d+2) <c^4>/<c^2>^2 - 1"
+  std::string label;                 // sweep label, e.g. "r=0.80"
+  std::string solver_a, solver_b;    // "EDMD", "DSMC"
+  std::string variant_a, variant_b;  // "heated_steady_state[r=0.80]", "dsmc_heated[r=0.80]"
+  std::int64_t N_a = 0, N_b = 0;
+  double predicted_a = 0, predicted_b = 0;  // theory at each run's N (finite-N terms differ)
+  double measured_a = 0, stderr_a = 0, measured_b = 0, stderr_b = 0;
+  std::size_t check = 0;  // index into SuiteResult::checks of the difference check
+};
+
 struct SuiteResult {
   Tier tier = Tier::quick;
   std::string simulator;
@@ -67,6 +81,7 @@ struct SuiteResult {
   std::vector<VariantOutcome> variants;
   std::vector<Check> checks;
   std::vector<Figure> summary_figures;  // measured against the swept parameter
+  std::vector<SolverComparison> comparisons;
   double wall_s = 0.0;
 
   [[nodiscard]] std::map<Status, std::size_t> counts() const;
