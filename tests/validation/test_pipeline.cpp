@@ -2,6 +2,8 @@
 // synthetic simulator (and with this build's EDMD simulator, which cannot run yet).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -70,17 +72,22 @@ TEST(Pipeline, AnInjectedErrorFailsTheSuite) {
   EXPECT_TRUE(vacf_failed);
 }
 
-TEST(Pipeline, ThisBuildsSimulatorSkipsOnlyWhatItLacks) {
-  // Running the EDMD scenarios is the quick tier's job (ctest label validation); here only
-  // the capability test: every scenario needing a solver this build lacks is skipped, saying so.
-  const auto sim = solver_simulator();
+TEST(Pipeline, ThisBuildsSimulatorRunsEveryScenarioAndALackingOneSkips) {
+  // Running the scenarios is the quick tier's job (ctest label validation); here only the
+  // capability test: this build's simulator (EDMD and DSMC) lacks nothing any scenario requires,
+  // and the same simulator without solver.dsmc skips the DSMC scenarios, saying so.
+  auto sim = solver_simulator();
   ASSERT_TRUE(sim.simulate);
-  std::vector<std::string> lacking;
-  for (const auto& s : load_scenarios(scenario_dir))
-    if (!sim.missing(s.requires_).empty()) lacking.push_back(s.name);
-  if (lacking.empty()) GTEST_SKIP() << "this build runs every scenario";
+  std::vector<std::string> dsmc;
+  for (const auto& s : load_scenarios(scenario_dir)) {
+    EXPECT_TRUE(sim.missing(s.requires_).empty()) << s.name;
+    if (std::find(s.requires_.begin(), s.requires_.end(), capability::dsmc) != s.requires_.end())
+      dsmc.push_back(s.name);
+  }
+  ASSERT_FALSE(dsmc.empty());
+  sim.capabilities.erase(capability::dsmc);
   auto opts = subset();
-  opts.only = lacking;
+  opts.only = dsmc;
   const auto suite = run_suite(load_scenarios(scenario_dir), sim, opts);
   EXPECT_FALSE(suite.failed());
   ASSERT_FALSE(suite.checks.empty());

@@ -1,6 +1,5 @@
 // Every scenario file of validation/scenarios is valid: its [validation] table, its check specs,
-// and -- unless it needs a capability whose configuration keys this build does not know (DSMC) --
-// the run configuration of every tier and variant. And the quick tier stays cheap.
+// and the run configuration of every tier and variant (EDMD and DSMC). And the quick tier stays cheap.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +16,7 @@ namespace {
 
 const std::filesystem::path scenario_dir = std::filesystem::path(HAFF_SOURCE_DIR) / "validation" / "scenarios";
 
-bool needs_unknown_keys(const Scenario& s) {
+bool runs_dsmc(const Scenario& s) {
   for (const auto& r : s.requires_)
     if (r == capability::dsmc) return true;
   return false;
@@ -36,7 +35,6 @@ TEST(Scenarios, EveryFileLoadsAndItsChecksAreKnown) {
     for (const auto& r : s.requires_) EXPECT_TRUE(known.count(r)) << r;
     for (auto tier : {Tier::quick, Tier::standard, Tier::full}) {
       EXPECT_TRUE(s.in_tier(tier)) << to_string(tier);
-      if (needs_unknown_keys(s)) continue;
       for (const auto& v : s.variants(tier)) {
         SCOPED_TRACE(v.name);
         md::config::Loaded loaded;
@@ -47,6 +45,7 @@ TEST(Scenarios, EveryFileLoadsAndItsChecksAreKnown) {
           EXPECT_NE(std::find(s.requires_.begin(), s.requires_.end(), capability::white_noise), s.requires_.end());
         }
         EXPECT_TRUE(c.production.tau_max.has_value());
+        EXPECT_EQ(c.system.solver == md::config::Solver::dsmc, runs_dsmc(s)) << "requires solver.dsmc iff DSMC";
       }
     }
   }
@@ -55,20 +54,23 @@ TEST(Scenarios, EveryFileLoadsAndItsChecksAreKnown) {
 TEST(Scenarios, DsmcScenariosSayTheyNeedTheSolver) {
   for (const auto& s : load_scenarios(scenario_dir))
     if (s.name.rfind("dsmc", 0) == 0) {
-      EXPECT_TRUE(needs_unknown_keys(s)) << s.name;
+      EXPECT_TRUE(runs_dsmc(s)) << s.name;
     }
 }
 
-// The quick tier runs in `make test`: at most 4e7 collisions in all (at >= 2.5e5 collisions/s on
-// each of 2 threads, heated runs included, that is under 80 s of simulation).
+// The quick tier runs in `make test`: at most 4e7 EDMD collisions in all (at >= 2.5e5
+// collisions/s on each of 2 threads, heated runs included, that is under 80 s of simulation) and
+// 2e8 DSMC collisions (about 1e7/s per thread with sampling and kicks: under 15 s per thread,
+// measured 25 s wall in all).
 TEST(Scenarios, QuickTierFitsItsBudget) {
-  double total = 0;
-  for (const auto& s : load_scenarios(scenario_dir)) {
-    if (needs_unknown_keys(s)) continue;
-    for (const auto& v : s.variants(Tier::quick)) total += estimated_collisions(s.configuration(v).config);
-  }
-  EXPECT_LE(total, 4e7);
-  EXPECT_GT(total, 1e6);
+  double edmd = 0, dsmc = 0;
+  for (const auto& s : load_scenarios(scenario_dir))
+    for (const auto& v : s.variants(Tier::quick))
+      (runs_dsmc(s) ? dsmc : edmd) += estimated_collisions(s.configuration(v).config);
+  EXPECT_LE(edmd, 4e7);
+  EXPECT_GT(edmd, 1e6);
+  EXPECT_LE(dsmc, 2e8);
+  EXPECT_GT(dsmc, 1e7);
 }
 
 const char* minimal = R"(
