@@ -78,9 +78,13 @@ void compare_solvers(const std::vector<Scenario>& scenarios, SuiteResult& result
         if (vb.scenario != sb.name || vb.state != VariantState::ran) continue;
         const auto* va = find_variant(result, sa.name, vb.label);
         if (!va) continue;
-        const auto* ca = find_check(result, *va, id);
-        const auto* cb = find_check(result, vb, id);
-        if (!ca || !cb) continue;
+        const auto* found_a = find_check(result, *va, id);
+        const auto* found_b = find_check(result, vb, id);
+        if (!found_a || !found_b) continue;
+        // Copies: the difference check is appended to result.checks below, which may reallocate it.
+        const Check check_a = *found_a, check_b = *found_b;
+        const Check* ca = &check_a;
+        const Check* cb = &check_b;
         SolverComparison row;
         row.check_id = id;
         row.observable = cb->observable;

@@ -31,6 +31,12 @@ add_test(NAME app.run_threads_and_ranks_agree
          COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_parallel.py $<TARGET_FILE:haff>
                  ${CMAKE_CURRENT_BINARY_DIR}/run_parallel ${haff_mpiexec})
 set_tests_properties(app.run_threads_and_ranks_agree PROPERTIES LABELS app TIMEOUT 180 PROCESSORS 2)
+if(HAFF_SANITIZE AND HAFF_HAVE_MPI)
+  # Under mpirun, LeakSanitizer reports OpenMPI's own allocations that it never frees
+  # (ompi_op_base_op_select, opal_argv_append_nosize: inside libmpi and libopen-pal, not haff).
+  # Leak detection is off for this one test; every other ASan and UBSan check stays on.
+  set_tests_properties(app.run_threads_and_ranks_agree PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 add_test(NAME app.run_bad_realisation_range
          COMMAND haff run ${CMAKE_SOURCE_DIR}/data/configs/free_cooling_quick.toml --realisations 4:2)
 set_tests_properties(app.run_bad_realisation_range PROPERTIES LABELS app

@@ -25,8 +25,11 @@ inline void expect_identical(const StateArrays& a, const StateArrays& b) {
         [&](const auto& vx) {
           const auto& vy = std::get<std::decay_t<decltype(vx)>>(y.values);
           ASSERT_EQ(vx.size(), vy.size()) << x.name;
-          EXPECT_EQ(std::memcmp(vx.data(), vy.data(), vx.size() * sizeof(vx[0])), 0)
-              << "entry " << x.name << " differs";
+          // memcmp must not see the null data() of an empty vector.
+          if (!vx.empty()) {
+            EXPECT_EQ(std::memcmp(vx.data(), vy.data(), vx.size() * sizeof(vx[0])), 0)
+                << "entry " << x.name << " differs";
+          }
         },
         x.values);
   }
