@@ -15,6 +15,27 @@ namespace haff::validation::checks {
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
+// Per realisation r, the mean of f(r, k) over the indices k whose value is finite (NaN when none
+// is): rates or differences at several waiting times or lags reduced to one number per realisation.
+template <class F>
+std::vector<double> finite_mean_per_realisation(std::size_t realisations, const std::vector<std::size_t>& indices,
+                                                F&& f) {
+  std::vector<double> means;
+  for (std::size_t r = 0; r < realisations; ++r) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (auto k : indices) {
+      const double v = f(r, k);
+      if (std::isfinite(v)) {
+        sum += v;
+        ++n;
+      }
+    }
+    means.push_back(n ? sum / static_cast<double>(n) : nan);
+  }
+  return means;
+}
+
 // The a2 and temperature that predictions at a waiting time use.
 struct AtWaiting {
   double a2 = 0.0;
@@ -162,17 +183,8 @@ void vacf_initial_rate(const CheckContext& ctx, Params& p, CheckOutput& out) {
       out.checks.push_back(std::move(c));
     }
   } else {
-    std::vector<double> values;
-    for (std::size_t r = 0; r < C.count(); ++r) {
-      double sum = 0;
-      std::size_t n = 0;
-      for (auto w : ws)
-        if (std::isfinite(rates[r][w])) {
-          sum += rates[r][w];
-          ++n;
-        }
-      values.push_back(n ? sum / static_cast<double>(n) : nan);
-    }
+    const auto values =
+        finite_mean_per_realisation(C.count(), ws, [&](std::size_t r, std::size_t w) { return rates[r][w]; });
     auto predict_all = [&](theory::SonineApproximation a, theory::VacfSonineClosure cl) {
       double sum = 0;
       for (std::size_t k = 0; k < ws.size(); ++k) sum += predict_at(k, a, cl);
@@ -267,17 +279,8 @@ void vacf_mean_rate(const CheckContext& ctx, Params& p, CheckOutput& out) {
   const auto rates = vacf_rates(C, RateFit::mean, lag_from, lag_to, min_cbar);
   std::vector<double> taus;
   for (auto w : ws) taus.push_back(C.waiting[w]);
-  std::vector<double> values;
-  for (std::size_t r = 0; r < C.count(); ++r) {
-    double sum = 0;
-    std::size_t n = 0;
-    for (auto w : ws)
-      if (std::isfinite(rates[r][w])) {
-        sum += rates[r][w];
-        ++n;
-      }
-    values.push_back(n ? sum / static_cast<double>(n) : nan);
-  }
+  const auto values =
+      finite_mean_per_realisation(C.count(), ws, [&](std::size_t r, std::size_t w) { return rates[r][w]; });
   auto predict = [&](theory::SonineApproximation a, theory::VacfSonineClosure cl) {
     const auto aw = at_waiting(s, taus, a);
     double sum = 0;
@@ -316,19 +319,8 @@ void vacf_time_translation(const CheckContext& ctx, Params& p, CheckOutput& out)
   if (ws.size() < 2) throw MissingData("vacf_time_translation needs at least two waiting times in the window");
   const auto lags = window_indices(C.lag, lag_from, lag_to);
   const auto first = ws.front(), last = ws.back();
-  std::vector<double> values;
-  for (std::size_t r = 0; r < C.count(); ++r) {
-    double sum = 0;
-    std::size_t n = 0;
-    for (auto l : lags) {
-      const double d = C.value[r][last][l] - C.value[r][first][l];
-      if (std::isfinite(d)) {
-        sum += d;
-        ++n;
-      }
-    }
-    values.push_back(n ? sum / static_cast<double>(n) : nan);
-  }
+  const auto values = finite_mean_per_realisation(
+      C.count(), lags, [&](std::size_t r, std::size_t l) { return C.value[r][last][l] - C.value[r][first][l]; });
   Check c;
   c.name = ctx.name();
   c.observable =
@@ -375,17 +367,8 @@ void vacf_identity(const CheckContext& ctx, Params& p, CheckOutput& out) {
   const auto cooling = per_realisation_slopes(x, logs, idx, uniform_weights(idx.size()));
   if (T.realisations != C.realisations)
     throw MissingData("temperature and autocorrelation come from different realisations");
-  std::vector<double> values;
-  for (std::size_t r = 0; r < C.count(); ++r) {
-    double sum = 0;
-    std::size_t n = 0;
-    for (auto w : ws)
-      if (std::isfinite(rates[r][w])) {
-        sum += rates[r][w];
-        ++n;
-      }
-    values.push_back(n ? (sum / static_cast<double>(n)) / (-cooling[r]) : nan);
-  }
+  auto values = finite_mean_per_realisation(C.count(), ws, [&](std::size_t r, std::size_t w) { return rates[r][w]; });
+  for (std::size_t r = 0; r < values.size(); ++r) values[r] /= -cooling[r];
   auto predict = [&](theory::SonineApproximation a, theory::VacfSonineClosure cl) {
     return theory::free_cooling_identity_exponent(s.model, s.in.gas.d, s.in.r, state_a2(s.in, GasState::cooling, a), cl,
                                                   a);
