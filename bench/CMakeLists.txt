@@ -5,6 +5,7 @@ add_executable(haff-bench
   micro_calendar.cpp
   micro_crossing.cpp
   micro_layout.cpp
+  micro_memory.cpp
   micro_predict.cpp
 )
 target_include_directories(haff-bench PRIVATE ${CMAKE_SOURCE_DIR})
