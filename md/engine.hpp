@@ -38,6 +38,7 @@
 #include "md/collapse.hpp"
 #include "md/counters.hpp"
 #include "md/huge_buffer.hpp"
+#include "md/marks.hpp"
 #include "md/observers/observer.hpp"
 #include "md/particles.hpp"
 #include "md/permute.hpp"
@@ -851,31 +852,17 @@ class Engine {
   void reorder(bool rebuild_calendar = true);
 
   // --- marks (stop conditions, observer samples, thermostat actions) ----------------------------
-  [[nodiscard]] std::uint64_t collisions_for_tau(double tau) const {
-    if (!(tau < never)) return std::numeric_limits<std::uint64_t>::max();
-    if (!(tau > 0.0)) return 0;
-    // The smallest C with 2 C / N >= tau as the view computes it, exactly in floating point.
-    const double n = static_cast<double>(n_);
-    auto c = static_cast<std::uint64_t>(std::ceil(tau * n / 2.0));
-    while (c > 0 && 2.0 * static_cast<double>(c - 1) / n >= tau) --c;
-    while (2.0 * static_cast<double>(c) / n < tau) ++c;
-    return c;
-  }
+  // md/marks.hpp: the same marks as the DSMC simulation's.
   void refresh_marks() {
-    time_mark_ = stop_.time;
-    collision_mark_ = std::min(stop_.collisions, collisions_for_tau(stop_.tau));
-    if constexpr (Thermostat::has_global_actions) time_mark_ = std::min(time_mark_, thermo_.next_global_time());
-    for (const auto* o : observers_) {
-      time_mark_ = std::min(time_mark_, o->next_time());
-      collision_mark_ = std::min(collision_mark_, collisions_for_tau(o->next_tau()));
-    }
+    double action = never;
+    if constexpr (Thermostat::has_global_actions) action = thermo_.next_global_time();
+    const RunMarks m = next_marks(stop_, observers_, n_, action);
+    time_mark_ = m.time;
+    collision_mark_ = m.collisions;
   }
   // Samples the observers whose tau mark is reached; true when the run must stop.
   bool on_collision_mark(StopReason& reason);
   bool on_time_mark(double t, StopReason& reason);
-  static void check_sample_advanced(double before, double after) {
-    if (!(after > before)) throw std::logic_error("observer did not advance its sample schedule after sample()");
-  }
 
   void load_state(const StateArrays& s);
 

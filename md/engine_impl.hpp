@@ -53,22 +53,8 @@ RunResult Engine<D, Rule, Thermostat>::run(const StopCondition& stop) {
 
 template <int D, class Rule, class Thermostat>
 bool Engine<D, Rule, Thermostat>::on_collision_mark(StopReason& reason) {
-  for (auto* o : observers_) {
-    for (;;) {
-      const double requested = o->next_tau();
-      if (collisions_for_tau(requested) > ctr_.collisions) break;
-      o->sample(view_at(now_), Clock::tau);
-      check_sample_advanced(requested, o->next_tau());
-    }
-  }
-  if (ctr_.collisions >= collisions_for_tau(stop_.tau)) {
-    reason = StopReason::tau;
-    return true;
-  }
-  if (ctr_.collisions >= stop_.collisions) {
-    reason = StopReason::collisions;
-    return true;
-  }
+  sample_tau_marks(observers_, ctr_.collisions, n_, [&] { return view_at(now_); });
+  if (stops_at_collisions(stop_, ctr_.collisions, n_, reason)) return true;
   refresh_marks();
   return false;
 }
@@ -81,14 +67,7 @@ bool Engine<D, Rule, Thermostat>::on_time_mark(double t, StopReason& reason) {
   if constexpr (Thermostat::has_global_actions) {
     if (thermo_.next_global_time() <= t) global_action(t);
   }
-  for (auto* o : observers_) {
-    for (;;) {
-      const double requested = o->next_time();
-      if (!(requested <= t)) break;
-      o->sample(view_at(t), Clock::time);
-      check_sample_advanced(requested, o->next_time());
-    }
-  }
+  sample_time_marks(observers_, t, [&] { return view_at(t); });
   if (stop_.time <= t) {
     reason = StopReason::time;
     return true;

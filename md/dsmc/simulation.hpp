@@ -50,6 +50,7 @@
 #include "md/dsmc/parameters.hpp"
 #include "md/dsmc/random_stream.hpp"
 #include "md/dsmc/view_buffer.hpp"
+#include "md/marks.hpp"
 #include "md/observers/observer.hpp"
 #include "md/state_arrays.hpp"
 #include "md/stop.hpp"
@@ -338,25 +339,17 @@ class Simulation {
   }
   void rebuild_heap();
 
-  [[nodiscard]] std::uint64_t collisions_for_tau(double tau) const {
-    if (!(tau < never)) return std::numeric_limits<std::uint64_t>::max();
-    if (!(tau > 0.0)) return 0;
-    return static_cast<std::uint64_t>(std::ceil(tau * static_cast<double>(n_) / 2.0));
-  }
+  // md/marks.hpp: the same marks as the engine's, plus the next particle kick of a Poisson
+  // thermostat.
   void refresh_marks() {
-    time_mark_ = stop_.time;
-    collision_mark_ = std::min(stop_.collisions, collisions_for_tau(stop_.tau));
-    if constexpr (Thermostat::has_global_actions) time_mark_ = std::min(time_mark_, thermo_.next_global_time());
+    double action = never;
+    if constexpr (Thermostat::has_global_actions) action = thermo_.next_global_time();
     if constexpr (Thermostat::has_particle_events)
-      if (!heap_.empty()) time_mark_ = std::min(time_mark_, heap_.front().first);
-    for (const auto* o : observers_) {
-      time_mark_ = std::min(time_mark_, o->next_time());
-      collision_mark_ = std::min(collision_mark_, collisions_for_tau(o->next_tau()));
-    }
+      if (!heap_.empty()) action = std::min(action, heap_.front().first);
+    const RunMarks m = next_marks(stop_, observers_, n_, action);
+    time_mark_ = m.time;
+    collision_mark_ = m.collisions;
     set_threshold();
-  }
-  static void check_sample_advanced(double before, double after) {
-    if (!(after > before)) throw std::logic_error("observer did not advance its sample schedule after sample()");
   }
 
   void load_state(const StateArrays& s);

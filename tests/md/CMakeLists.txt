@@ -1,7 +1,7 @@
 # Engine tests. Subfolders (tests/md/<area>/CMakeLists.txt) add their own test binaries.
 haff_add_gtest(haff-test-md
   SOURCES test_box.cpp test_calendar.cpp test_predict.cpp test_init.cpp test_engine.cpp test_thermostats.cpp
-          test_simulation.cpp
+          test_simulation.cpp test_marks.cpp
   LIBS haff::md
   LABELS unit)
 haff_add_gtest(haff-test-md-physics
