@@ -162,10 +162,9 @@ class RealisationRun {
     RealisationProgress p;
     p.realisation = r_;
     p.phase = phase_;
-    const View<D> v = engine_->view();
-    p.tau = v.tau();
-    p.time = v.time();
-    p.temperature = v.temperature();
+    p.tau = engine_->tau();
+    p.time = engine_->time();
+    p.temperature = shown_temperature();
     const auto& ctr = engine_->counters();
     const bool production = phase_ == Phase::production;
     std::tie(p.collisions, p.events) = totals_so_far();
@@ -176,6 +175,21 @@ class RealisationRun {
         production ? weq + wp * production_share(c_.production, p.tau, p.time, ctr.collisions) : std::min(p.tau, weq);
     p.fraction = std::clamp(done / (weq + wp), 0.0, 1.0);
     return p;
+  }
+
+  // The temperature shown in progress reports. It costs an O(N) pass (for DSMC also a copy of the
+  // state into a view), which at DSMC's 0.1 us per collision would double a run if taken at every
+  // poll (every N/2 events): it is refreshed at most once per second of wall time, and at a
+  // change of phase. Results never use it (RealisationTotals measure afresh).
+  [[nodiscard]] double shown_temperature() const {
+    const auto now = Clock::now();
+    if (!temperature_shown_ || temperature_phase_ != phase_ || now - temperature_at_ >= std::chrono::seconds(1)) {
+      temperature_ = engine_->view().temperature();
+      temperature_shown_ = true;
+      temperature_phase_ = phase_;
+      temperature_at_ = now;
+    }
+    return temperature_;
   }
 
   void poll() {
@@ -240,6 +254,10 @@ class RealisationRun {
   std::uint64_t baseline_collisions_ = 0, baseline_events_ = 0;
   double wall_before_ = 0.0;
   Clock::time_point started_;
+  mutable bool temperature_shown_ = false;  // shown_temperature()'s cache
+  mutable Phase temperature_phase_ = Phase::equilibration;
+  mutable double temperature_ = 0.0;
+  mutable Clock::time_point temperature_at_{};
 };
 
 }  // namespace
