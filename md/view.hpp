@@ -15,12 +15,53 @@
 
 namespace haff::md {
 
+// Where a view finds each particle's data: strided arrays, so that a view reads the engine's
+// 128-byte particle blocks and DSMC's 32-byte velocity records in place, without a copy.
+template <int D>
+struct ParticleArrays {
+  const std::byte* v = nullptr;  // Vec<D>: current velocity
+  std::size_t v_stride = 0;
+  const std::byte* x = nullptr;  // Vec<D>: position at the local time, folded; null: all at the origin
+  std::size_t x_stride = 0;
+  const std::byte* t = nullptr;  // double: local time of x; null: x is at the view's time
+  std::size_t t_stride = 0;
+  const std::byte* id = nullptr;  // std::uint32_t: identity; null: memory order is identity order
+  std::size_t id_stride = 0;
+  const std::array<std::int32_t, D>* image = nullptr;  // periodic images crossed; null: none
+
+  // The engine's layout (md/particles.hpp).
+  static ParticleArrays blocks(const ParticleBlock<D>* b, const std::array<std::int32_t, D>* images) {
+    const auto* base = reinterpret_cast<const std::byte*>(b);
+    constexpr std::size_t stride = sizeof(ParticleBlock<D>);
+    return {base + offsetof(ParticleBlock<D>, hot) + offsetof(Particle<D>, v),
+            stride,
+            base + offsetof(ParticleBlock<D>, hot) + offsetof(Particle<D>, x),
+            stride,
+            base + offsetof(ParticleBlock<D>, hot) + offsetof(Particle<D>, t),
+            stride,
+            base + offsetof(ParticleBlock<D>, slot) + offsetof(EventSlot<D>, id),
+            stride,
+            images};
+  }
+  // Velocities only (positions not tracked), in identity order, `stride` bytes apart.
+  static ParticleArrays velocities(const Vec<D>* first, std::size_t stride) {
+    ParticleArrays a;
+    a.v = reinterpret_cast<const std::byte*>(first);
+    a.v_stride = stride;
+    return a;
+  }
+};
+
 template <int D>
 class View {
  public:
+  View(const ParticleArrays<D>& arrays, std::size_t n, const Box<D>& box, double sigma, double mass, double time,
+       const Counters& counters)
+      : a_(arrays), n_(n), box_(box), sigma_(sigma), mass_(mass), t_(time), c_(counters) {}
+  // A view of the engine's particle blocks.
   View(const ParticleBlock<D>* blocks, const std::array<std::int32_t, D>* images, std::size_t n, const Box<D>& box,
        double sigma, double mass, double time, const Counters& counters)
-      : b_(blocks), image_(images), n_(n), box_(box), sigma_(sigma), mass_(mass), t_(time), c_(counters) {}
+      : View(ParticleArrays<D>::blocks(blocks, images), n, box, sigma, mass, time, counters) {}
 
   static constexpr int dimension = D;
   [[nodiscard]] std::size_t size() const { return n_; }
@@ -34,34 +75,35 @@ class View {
 
   // Particle i in memory order (which the engine permutes for locality); id(i) is its stable
   // identity 0..N-1 from the initial state. Observers that follow particles key on id.
-  [[nodiscard]] std::uint32_t id(std::size_t i) const { return b_[i].slot.id; }
-  [[nodiscard]] const Vec<D>& velocity(std::size_t i) const { return b_[i].hot.v; }
+  [[nodiscard]] std::uint32_t id(std::size_t i) const {
+    return a_.id == nullptr ? static_cast<std::uint32_t>(i) : at<std::uint32_t>(a_.id, a_.id_stride, i);
+  }
+  [[nodiscard]] const Vec<D>& velocity(std::size_t i) const { return at<Vec<D>>(a_.v, a_.v_stride, i); }
   // Position at time(), folded into [0, L).
   [[nodiscard]] Vec<D> position(std::size_t i) const {
+    const Vec<D> u = unfolded(i);
     Vec<D> x;
-    const double dt = t_ - b_[i].hot.t;
-    for (int k = 0; k < D; ++k) x[k] = box_.wrap(b_[i].hot.x[k] + b_[i].hot.v[k] * dt, k);
+    for (int k = 0; k < D; ++k) x[k] = box_.wrap(u[k], k);
     return x;
   }
   // Position at time() without periodic folding (for displacements).
   [[nodiscard]] Vec<D> unwrapped_position(std::size_t i) const {
-    Vec<D> x;
-    const double dt = t_ - b_[i].hot.t;
-    for (int k = 0; k < D; ++k)
-      x[k] = b_[i].hot.x[k] + b_[i].hot.v[k] * dt + static_cast<double>(image_[i][k]) * box_.edge[k];
+    Vec<D> x = unfolded(i);
+    if (a_.image != nullptr)
+      for (int k = 0; k < D; ++k) x[k] += static_cast<double>(a_.image[i][k]) * box_.edge[k];
     return x;
   }
 
   // Sum of m v^2 / 2 and the total momentum (lab frame), in memory order.
   [[nodiscard]] double kinetic_energy() const {
     double s = 0.0;
-    for (std::size_t i = 0; i < n_; ++i) s += norm2<D>(b_[i].hot.v);
+    for (std::size_t i = 0; i < n_; ++i) s += norm2<D>(velocity(i));
     return 0.5 * mass_ * s;
   }
   [[nodiscard]] Vec<D> momentum() const {
     Vec<D> P{};
     for (std::size_t i = 0; i < n_; ++i)
-      for (int k = 0; k < D; ++k) P[k] += b_[i].hot.v[k];
+      for (int k = 0; k < D; ++k) P[k] += velocity(i)[k];
     for (int k = 0; k < D; ++k) P[k] *= mass_;
     return P;
   }
@@ -75,7 +117,7 @@ class View {
   [[nodiscard]] std::vector<double> velocities_by_id() const {
     std::vector<double> out(n_ * D);
     for (std::size_t i = 0; i < n_; ++i)
-      for (int k = 0; k < D; ++k) out[D * b_[i].slot.id + k] = b_[i].hot.v[k];
+      for (int k = 0; k < D; ++k) out[D * id(i) + k] = velocity(i)[k];
     return out;
   }
   // Positions (folded) in identity order, row-major N x D.
@@ -83,14 +125,29 @@ class View {
     std::vector<double> out(n_ * D);
     for (std::size_t i = 0; i < n_; ++i) {
       const Vec<D> x = position(i);
-      for (int k = 0; k < D; ++k) out[D * b_[i].slot.id + k] = x[k];
+      for (int k = 0; k < D; ++k) out[D * id(i) + k] = x[k];
     }
     return out;
   }
 
  private:
-  const ParticleBlock<D>* b_;
-  const std::array<std::int32_t, D>* image_;
+  template <class T>
+  [[nodiscard]] static const T& at(const std::byte* base, std::size_t stride, std::size_t i) {
+    return *reinterpret_cast<const T*>(base + i * stride);
+  }
+  // Position at time() before folding: the stored position moved on by v (time() - local time).
+  [[nodiscard]] Vec<D> unfolded(std::size_t i) const {
+    if (a_.x == nullptr) return Vec<D>{};
+    Vec<D> x = at<Vec<D>>(a_.x, a_.x_stride, i);
+    if (a_.t != nullptr) {
+      const double dt = t_ - at<double>(a_.t, a_.t_stride, i);
+      const Vec<D>& v = velocity(i);
+      for (int k = 0; k < D; ++k) x[k] += v[k] * dt;
+    }
+    return x;
+  }
+
+  ParticleArrays<D> a_;
   std::size_t n_;
   Box<D> box_;
   double sigma_, mass_, t_;

@@ -200,15 +200,19 @@ class Simulation {
     return 2.0 * energy_ / (static_cast<double>(D) * static_cast<double>(n_) * p_.mass);
   }
 
-  // The copy is made once per state and time: several observers sampled at one point share it.
+  // Without tracked positions the view reads the velocity records in place. With them, the
+  // positions are folded into a copy, made once per state and time: several observers sampled at
+  // one point share it.
   [[nodiscard]] View<D> view_at(double t) {
+    if (!p_.track_positions)
+      return View<D>(ParticleArrays<D>::velocities(&q_.data()->v, sizeof(ParticleRecord<D>)), n_, box_, p_.sigma,
+                     p_.mass, t, ctr_);
     if (view_filled_ && view_version_ == state_version_ && view_time_ == t)
       return view_buffer_.view(n_, box_, p_.sigma, p_.mass, t, ctr_);
     view_filled_ = true;
     view_version_ = state_version_;
     view_time_ = t;
-    return view_buffer_.fill([this](std::size_t i) -> const Vec<D>& { return q_[i].v; },
-                             p_.track_positions ? x_.data() : nullptr, p_.track_positions ? tx_.data() : nullptr, n_,
+    return view_buffer_.fill([this](std::size_t i) -> const Vec<D>& { return q_[i].v; }, x_.data(), tx_.data(), n_,
                              box_, p_.sigma, p_.mass, t, ctr_);
   }
 

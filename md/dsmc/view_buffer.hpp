@@ -1,9 +1,9 @@
 #pragma once
-// The storage an observer's View<D> (md/view.hpp) reads, filled from the DSMC state at a sample
-// point. DSMC keeps its velocities in a compact array for the collision loop; at a sample the
-// velocities (and, when tracked, the free-flight positions) are copied into the engine's particle
-// layout so that every observer written for the engine runs unchanged. The copy is one pass over
-// N particles per sample, small next to the N/2 collisions of one unit of tau.
+// The storage an observer's View<D> (md/view.hpp) reads when DSMC tracks positions, filled from
+// the DSMC state at a sample point: the free-flight positions are unfolded, brought to the
+// sample's time and folded into the box with their image counts, which the view's in-place
+// reading of the velocity records (untracked positions) cannot do. The copy is one pass over N
+// particles per sample.
 //
 // This is the only place that knows the engine's particle layout (md/particles.hpp: one
 // ParticleBlock<D> per particle, its identity in the event slot, image counts beside): when that
