@@ -10,30 +10,16 @@
 namespace haff::md {
 
 RuleKind parse_rule(std::string_view value, std::string_view key) {
-  if (value == "constant") return RuleKind::constant;
-  if (value == "tc") return RuleKind::tc;
-  throw std::invalid_argument(fmt::format("{} must be \"constant\" or \"tc\", got \"{}\"", key, value));
+  return config::parse_name<RuleKind>(value, key);
 }
 ThermostatKind parse_thermostat(std::string_view value, std::string_view key) {
-  if (value == "none") return ThermostatKind::none;
-  if (value == "white_noise") return ThermostatKind::white_noise;
-  if (value == "white_noise_poisson") return ThermostatKind::white_noise_poisson;
-  throw std::invalid_argument(
-      fmt::format("{} must be \"none\", \"white_noise\" or \"white_noise_poisson\", got \"{}\"", key, value));
+  return config::parse_name<ThermostatKind>(value, key);
 }
 const char* to_string(RuleKind k) {
-  return k == RuleKind::constant ? "constant" : "tc";
+  return config::name(k);
 }
 const char* to_string(ThermostatKind k) {
-  switch (k) {
-    case ThermostatKind::none:
-      return "none";
-    case ThermostatKind::white_noise:
-      return "white_noise";
-    case ThermostatKind::white_noise_poisson:
-      return "white_noise_poisson";
-  }
-  return "?";
+  return config::name(k);
 }
 
 void SimulationSpec::validate() const {

@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "md/config/config.hpp"
 #include "md/counters.hpp"
 #include "md/engine.hpp"
 #include "md/init/initial_state.hpp"
@@ -30,8 +31,10 @@
 
 namespace haff::md {
 
-enum class RuleKind { constant, tc };
-enum class ThermostatKind { none, white_noise, white_noise_poisson };
+// The configuration's enumerations (md/config/config.hpp), so that a run configured from TOML and
+// a Simulation built in code name rules and thermostats alike.
+using RuleKind = config::CollisionRule;
+using ThermostatKind = config::ThermostatKind;
 
 // Parse the configuration's names; throw std::invalid_argument naming the key otherwise.
 RuleKind parse_rule(std::string_view value, std::string_view key = "production.rule");

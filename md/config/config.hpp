@@ -6,9 +6,12 @@
 // Every key, its type, range, default and meaning is declared once, in md/config/schema.cpp;
 // docs/config.md is generated from that table (`haff run --config-reference`).
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace haff::md::config {
@@ -168,5 +171,58 @@ const char* name(GridSpacing v);
 const char* name(Clock v);
 const char* name(Solver v);
 const char* name(DsmcKernel v);
+
+// Every value of each enumeration, in declaration order: the names a configuration accepts.
+template <class E>
+struct EnumNames;
+template <>
+struct EnumNames<VelocityDistribution> {
+  static constexpr std::array values{VelocityDistribution::gaussian, VelocityDistribution::uniform};
+};
+template <>
+struct EnumNames<Placement> {
+  static constexpr std::array values{Placement::random, Placement::lattice};
+};
+template <>
+struct EnumNames<CollisionRule> {
+  static constexpr std::array values{CollisionRule::constant, CollisionRule::tc};
+};
+template <>
+struct EnumNames<ThermostatKind> {
+  static constexpr std::array values{ThermostatKind::none, ThermostatKind::white_noise,
+                                     ThermostatKind::white_noise_poisson};
+};
+template <>
+struct EnumNames<NoiseDistribution> {
+  static constexpr std::array values{NoiseDistribution::uniform, NoiseDistribution::gaussian};
+};
+template <>
+struct EnumNames<GridSpacing> {
+  static constexpr std::array values{GridSpacing::none, GridSpacing::linear, GridSpacing::log, GridSpacing::list};
+};
+template <>
+struct EnumNames<Clock> {
+  static constexpr std::array values{Clock::tau, Clock::t};
+};
+template <>
+struct EnumNames<Solver> {
+  static constexpr std::array values{Solver::edmd, Solver::dsmc};
+};
+template <>
+struct EnumNames<DsmcKernel> {
+  static constexpr std::array values{DsmcKernel::hard_sphere, DsmcKernel::maxwell};
+};
+
+// The value of E named `value`; otherwise std::invalid_argument naming `key` and the accepted names.
+template <class E>
+[[nodiscard]] E parse_name(std::string_view value, std::string_view key) {
+  std::string accepted;
+  for (E e : EnumNames<E>::values) {
+    if (value == name(e)) return e;
+    accepted += (accepted.empty() ? "\"" : ", \"") + std::string(name(e)) + "\"";
+  }
+  throw std::invalid_argument(std::string(key) + " must be one of " + accepted + ", got \"" + std::string(value) +
+                              "\"");
+}
 
 }  // namespace haff::md::config

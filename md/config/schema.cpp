@@ -19,46 +19,6 @@ namespace {
 
 // ---- binding of struct fields to Values --------------------------------------------------------
 
-template <class E>
-struct EnumNames;
-template <>
-struct EnumNames<VelocityDistribution> {
-  static constexpr std::array values{VelocityDistribution::gaussian, VelocityDistribution::uniform};
-};
-template <>
-struct EnumNames<Placement> {
-  static constexpr std::array values{Placement::random, Placement::lattice};
-};
-template <>
-struct EnumNames<CollisionRule> {
-  static constexpr std::array values{CollisionRule::constant, CollisionRule::tc};
-};
-template <>
-struct EnumNames<ThermostatKind> {
-  static constexpr std::array values{ThermostatKind::none, ThermostatKind::white_noise,
-                                     ThermostatKind::white_noise_poisson};
-};
-template <>
-struct EnumNames<NoiseDistribution> {
-  static constexpr std::array values{NoiseDistribution::uniform, NoiseDistribution::gaussian};
-};
-template <>
-struct EnumNames<GridSpacing> {
-  static constexpr std::array values{GridSpacing::none, GridSpacing::linear, GridSpacing::log, GridSpacing::list};
-};
-template <>
-struct EnumNames<Clock> {
-  static constexpr std::array values{Clock::tau, Clock::t};
-};
-template <>
-struct EnumNames<Solver> {
-  static constexpr std::array values{Solver::edmd, Solver::dsmc};
-};
-template <>
-struct EnumNames<DsmcKernel> {
-  static constexpr std::array values{DsmcKernel::hard_sphere, DsmcKernel::maxwell};
-};
-
 template <class T>
 struct IsOptional : std::false_type {};
 template <class T>
