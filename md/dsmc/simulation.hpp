@@ -24,8 +24,8 @@
 //    through the engine's interface (md/thermostats/none.hpp); with no geometry a kick needs no
 //    re-prediction, only a new speed bound.
 //  - Observers (md/observers/observer.hpp) are sampled at their tau and t points with the engine's
-//    semantics, through a View<D> over a copy of the state in the engine's layout
-//    (md/dsmc/view_buffer.hpp). tau = 2 (collisions) / N.
+//    semantics, through a View<D> that reads the velocity records in place (tracked positions
+//    are folded into the box at the sample, md/dsmc/folded_positions.hpp). tau = 2 (collisions) / N.
 //
 // Template parameters: the dimension, the kernel (HardSphereKernel<D>, MaxwellKernel<D>) and the
 // thermostat; the collision loop has no virtual calls. md/dsmc/simulation.cpp instantiates the
@@ -49,7 +49,7 @@
 #include "md/dsmc/majorant.hpp"
 #include "md/dsmc/parameters.hpp"
 #include "md/dsmc/random_stream.hpp"
-#include "md/dsmc/view_buffer.hpp"
+#include "md/dsmc/folded_positions.hpp"
 #include "md/marks.hpp"
 #include "md/observers/observer.hpp"
 #include "md/state_arrays.hpp"
@@ -200,20 +200,20 @@ class Simulation {
     return 2.0 * energy_ / (static_cast<double>(D) * static_cast<double>(n_) * p_.mass);
   }
 
-  // Without tracked positions the view reads the velocity records in place. With them, the
-  // positions are folded into a copy, made once per state and time: several observers sampled at
-  // one point share it.
+  // The view reads the velocity records in place; tracked positions are folded into the box
+  // once per state and time (several observers sampled at one point share them).
   [[nodiscard]] View<D> view_at(double t) {
-    if (!p_.track_positions)
-      return View<D>(ParticleArrays<D>::velocities(&q_.data()->v, sizeof(ParticleRecord<D>)), n_, box_, p_.sigma,
-                     p_.mass, t, ctr_);
-    if (view_filled_ && view_version_ == state_version_ && view_time_ == t)
-      return view_buffer_.view(n_, box_, p_.sigma, p_.mass, t, ctr_);
-    view_filled_ = true;
-    view_version_ = state_version_;
-    view_time_ = t;
-    return view_buffer_.fill([this](std::size_t i) -> const Vec<D>& { return q_[i].v; }, x_.data(), tx_.data(), n_,
-                             box_, p_.sigma, p_.mass, t, ctr_);
+    ParticleArrays<D> arrays = ParticleArrays<D>::velocities(&q_.data()->v, sizeof(ParticleRecord<D>));
+    if (p_.track_positions) {
+      if (!(view_filled_ && view_version_ == state_version_ && view_time_ == t)) {
+        folded_.fill([this](std::size_t i) -> const Vec<D>& { return q_[i].v; }, x_.data(), tx_.data(), n_, box_, t);
+        view_filled_ = true;
+        view_version_ = state_version_;
+        view_time_ = t;
+      }
+      folded_.attach(arrays);
+    }
+    return View<D>(arrays, n_, box_, p_.sigma, p_.mass, t, ctr_);
   }
 
   // --- candidate pairs -----------------------------------------------------------------------------
@@ -371,7 +371,7 @@ class Simulation {
   RandomStream rng_;
   Thermostat thermo_;
   Box<D> box_{};
-  ViewBuffer<D> view_buffer_;
+  FoldedPositions<D> folded_;
   // Velocity changes so far (collisions, kicks, clock resets): the view buffer is current while
   // its version and time match.
   std::uint64_t state_version_ = 0, view_version_ = 0;
