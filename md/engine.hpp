@@ -283,6 +283,15 @@ class Engine {
   [[nodiscard]] bool is_occupied(std::int32_t c) const {
     return (occupied_[static_cast<std::size_t>(c) >> 6] >> (c & 63)) & 1u;
   }
+  // Occupancy bits of the three consecutive cells c, c + 1, c + 2 (all in range), in one or two
+  // word reads instead of three.
+  [[nodiscard]] std::uint32_t occupied_run3(std::int32_t c) const {
+    const auto w = static_cast<std::size_t>(c) >> 6;
+    const unsigned offset = static_cast<unsigned>(c) & 63u;
+    std::uint64_t bits = occupied_[w] >> offset;
+    if (offset > 61) bits |= occupied_[w + 1] << (64 - offset);
+    return static_cast<std::uint32_t>(bits & 7u);
+  }
   // One bit per cell, set when its list is not empty: tens of kB to a few MB, so it stays in the
   // core's cache while the head array (32 times larger) would not; empty cells, about three in
   // four at n = 0.02, then cost no memory access at all.
@@ -299,7 +308,22 @@ class Engine {
     std::array<std::int32_t, 3> lin;
     std::array<double, 3> shift;
     double lower, upper;
+    bool run;  // x only: the three neighbours are consecutive cells (no wrap), see scan_cells
   };
+  // x - shift for the three neighbour offsets of an axis: a particle's position relative to each
+  // neighbour cell's periodic image.
+  static std::array<double, 3> shifted(double x, const Axis& a) {
+    return {x - a.shift[0], x - a.shift[1], x - a.shift[2]};
+  }
+  // Base-3 digits of m < 27 (m = d0 + 3 d1 + 9 d2): the offset indices of neighbour cell m.
+  static constexpr std::array<std::array<std::uint8_t, 3>, 27> digits3 = [] {
+    std::array<std::array<std::uint8_t, 3>, 27> t{};
+    for (int m = 0; m < 27; ++m)
+      t[static_cast<std::size_t>(m)] = {static_cast<std::uint8_t>(m % 3), static_cast<std::uint8_t>((m / 3) % 3),
+                                        static_cast<std::uint8_t>(m / 9)};
+    return t;
+  }();
+
   void build_axis_tables() {
     stride_[0] = 1;
     for (int k = 1; k < D; ++k) stride_[k] = stride_[k - 1] * grid_.count[k - 1];
@@ -323,6 +347,7 @@ class Engine {
         }
         a.lower = grid_.lower(c, k);
         a.upper = grid_.upper(c, k);
+        a.run = k == 0 && a.lin[0] + 1 == a.lin[1] && a.lin[1] + 1 == a.lin[2];
       }
     }
   }
@@ -352,21 +377,28 @@ class Engine {
     if (t < best.time || (t == best.time && j < best.partner)) best = Candidate{t, j};
   }
 
-  // Scans M cells: all heads are read first and the first particle of every non-empty cell
-  // prefetched, so the memory accesses of different cells overlap instead of queueing behind
-  // unpredictable "is this cell empty" branches. origin_of(k) gives i's position minus the
-  // periodic shift of cell k (see check_pair).
-  template <int M, class OriginOf>
+  // Scans M cells: the head of every non-empty cell is read and its first particle prefetched
+  // before any pair is checked, so the memory accesses of different cells overlap instead of
+  // queueing behind unpredictable "is this cell empty" branches. origin_of(k) gives i's position minus the
+  // periodic shift of cell k (see check_pair). With Runs, the cells come in runs of three
+  // consecutive indices (cell[3r + 1] = cell[3r] + 1, cell[3r + 2] = cell[3r] + 2: a row along x
+  // that does not wrap), whose occupancy is read three bits at a time.
+  template <int M, bool Runs, class OriginOf>
   void scan_cells(std::uint32_t i, std::uint32_t skip, const std::array<std::int32_t, M>& cell, OriginOf&& origin_of,
                   Candidate& best) const {
     std::uint32_t mask = 0;
-    for (int k = 0; k < M; ++k) mask |= static_cast<std::uint32_t>(is_occupied(cell[k])) << k;
+    if constexpr (Runs) {
+      static_assert(M % 3 == 0);
+      for (int r = 0; r < M / 3; ++r) mask |= occupied_run3(cell[3 * r]) << (3 * r);
+    } else {
+      for (int k = 0; k < M; ++k) mask |= static_cast<std::uint32_t>(is_occupied(cell[k])) << k;
+    }
     std::array<std::int32_t, M> first;
     for (std::uint32_t m = mask; m != 0; m &= m - 1) {
       const int k = std::countr_zero(m);
       first[k] = head_[cell[k]];
+      prefetch(&blk_[first[k]].hot);
     }
-    for (std::uint32_t m = mask; m != 0; m &= m - 1) prefetch(&blk_[first[std::countr_zero(m)]].hot);
     const Vec<D>& vi = hot(i).v;
     for (std::uint32_t m = mask; m != 0; m &= m - 1) {
       const int k = std::countr_zero(m);
@@ -395,24 +427,26 @@ class Engine {
           for (int ox = 0; ox < 3; ++ox) cell[k++] = row + ax.lin[ox];
         }
       const Vec<3>& x = hot(i).x;
-      scan_cells<27>(
-          i, skip, cell,
-          [&](int m) {
-            return Vec<3>{x[0] - ax.shift[m % 3], x[1] - ay.shift[(m / 3) % 3], x[2] - az.shift[m / 9]};
-          },
-          best);
+      const std::array<double, 3> sx = shifted(x[0], ax), sy = shifted(x[1], ay), sz = shifted(x[2], az);
+      const auto origin = [&](int m) {
+        const auto& d = digits3[static_cast<std::size_t>(m)];
+        return Vec<3>{sx[d[0]], sy[d[1]], sz[d[2]]};
+      };
+      if (ax.run)
+        scan_cells<27, true>(i, skip, cell, origin, best);
+      else
+        scan_cells<27, false>(i, skip, cell, origin, best);
     } else {
       std::array<std::int32_t, 9> cell;
       int k = 0;
       for (int oy = 0; oy < 3; ++oy)
         for (int ox = 0; ox < 3; ++ox) cell[k++] = ay.lin[oy] + ax.lin[ox];
       const Vec<2>& x = hot(i).x;
-      scan_cells<9>(
-          i, skip, cell,
-          [&](int m) {
-            return Vec<2>{x[0] - ax.shift[m % 3], x[1] - ay.shift[m / 3]};
-          },
-          best);
+      const auto origin = [&](int m) { return Vec<2>{x[0] - ax.shift[m % 3], x[1] - ay.shift[m / 3]}; };
+      if (ax.run)
+        scan_cells<9, true>(i, skip, cell, origin, best);
+      else
+        scan_cells<9, false>(i, skip, cell, origin, best);
     }
     set_candidate(i, best);
     compute_crossing(i);
@@ -770,32 +804,40 @@ class Engine {
       const Axis& au = axis(U, e.cell[U]);
       const Axis& aw = axis(W, e.cell[W]);
       std::array<std::int32_t, 9> cell;
+      const std::int32_t layer = ak.lin[O];
+      const std::array<std::int32_t, 3> lu = au.lin, lw = aw.lin;  // local copies: no reloads
       for (int ow = 0; ow < 3; ++ow)
-        for (int ou = 0; ou < 3; ++ou) cell[3 * ow + ou] = ak.lin[O] + aw.lin[ow] + au.lin[ou];
-      scan_cells<9>(
-          i, no_particle, cell,
-          [&](int m) {
-            Vec<3> o;
-            o[K] = q.x[K] - ak.shift[O];
-            o[U] = q.x[U] - au.shift[m % 3];
-            o[W] = q.x[W] - aw.shift[m / 3];
-            return o;
-          },
-          best);
+        for (int ou = 0; ou < 3; ++ou) cell[3 * ow + ou] = layer + lw[ow] + lu[ou];
+      const double xk = q.x[K] - ak.shift[O];
+      const std::array<double, 3> su = shifted(q.x[U], au), sw = shifted(q.x[W], aw);
+      const auto origin = [&](int m) {
+        const auto& d = digits3[static_cast<std::size_t>(m)];
+        Vec<3> o;
+        o[K] = xk;
+        o[U] = su[d[0]];
+        o[W] = sw[d[1]];
+        return o;
+      };
+      // Crossing along y or z: the layer is three rows along x.
+      if (U == 0 && au.run)
+        scan_cells<9, U == 0>(i, no_particle, cell, origin, best);
+      else
+        scan_cells<9, false>(i, no_particle, cell, origin, best);
     } else {
       constexpr int U = 1 - K;
       const Axis& au = axis(U, e.cell[U]);
       std::array<std::int32_t, 3> cell;
       for (int ou = 0; ou < 3; ++ou) cell[ou] = ak.lin[O] + au.lin[ou];
-      scan_cells<3>(
-          i, no_particle, cell,
-          [&](int m) {
-            Vec<2> o;
-            o[K] = q.x[K] - ak.shift[O];
-            o[U] = q.x[U] - au.shift[m];
-            return o;
-          },
-          best);
+      const auto origin = [&](int m) {
+        Vec<2> o;
+        o[K] = q.x[K] - ak.shift[O];
+        o[U] = q.x[U] - au.shift[m];
+        return o;
+      };
+      if (U == 0 && au.run)
+        scan_cells<3, U == 0>(i, no_particle, cell, origin, best);
+      else
+        scan_cells<3, false>(i, no_particle, cell, origin, best);
     }
     // Only a strictly better candidate replaces the old one; then its partner's count is recorded
     // afresh. An unchanged candidate keeps the count recorded when it was found.
