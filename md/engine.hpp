@@ -818,9 +818,9 @@ class Engine {
         o[W] = sw[d[1]];
         return o;
       };
-      // Crossing along y or z: the layer is three rows along x.
+      // Crossing along y or z: the layer is three rows along x (read as runs unless they wrap).
       if (U == 0 && au.run)
-        scan_cells<9, U == 0>(i, no_particle, cell, origin, best);
+        scan_cells<9, true>(i, no_particle, cell, origin, best);
       else
         scan_cells<9, false>(i, no_particle, cell, origin, best);
     } else {
@@ -835,7 +835,7 @@ class Engine {
         return o;
       };
       if (U == 0 && au.run)
-        scan_cells<3, U == 0>(i, no_particle, cell, origin, best);
+        scan_cells<3, true>(i, no_particle, cell, origin, best);
       else
         scan_cells<3, false>(i, no_particle, cell, origin, best);
     }

@@ -45,11 +45,11 @@
 
 #include "md/box.hpp"
 #include "md/counters.hpp"
+#include "md/dsmc/folded_positions.hpp"
 #include "md/dsmc/kernels.hpp"
 #include "md/dsmc/majorant.hpp"
 #include "md/dsmc/parameters.hpp"
 #include "md/dsmc/random_stream.hpp"
-#include "md/dsmc/folded_positions.hpp"
 #include "md/marks.hpp"
 #include "md/observers/observer.hpp"
 #include "md/state_arrays.hpp"
@@ -372,8 +372,8 @@ class Simulation {
   Thermostat thermo_;
   Box<D> box_{};
   FoldedPositions<D> folded_;
-  // Velocity changes so far (collisions, kicks, clock resets): the view buffer is current while
-  // its version and time match.
+  // Velocity changes so far (collisions, kicks, clock resets): the folded positions are current
+  // while their version and time match.
   std::uint64_t state_version_ = 0, view_version_ = 0;
   double view_time_ = 0.0;
   bool view_filled_ = false;
