@@ -2,6 +2,10 @@
 // Running totals of a run, reset with the clock at the start of production.
 
 #include <cstdint>
+#include <string>
+#include <vector>
+
+#include "md/state_arrays.hpp"
 
 namespace haff::md {
 
@@ -19,5 +23,19 @@ struct Counters {
   double virial = 0.0;
   double energy_loss = 0.0;  // kinetic energy removed by inelastic collisions
 };
+
+// Checkpoint entries `<prefix>/counters/u64` and `<prefix>/counters/f64` (EDMD: "engine", DSMC:
+// "dsmc"); the column order is part of the checkpoint format.
+inline void save_counters(StateArrays& s, const std::string& prefix, const Counters& c) {
+  s.put(prefix + "/counters/u64",
+        std::vector<std::uint64_t>{c.collisions, c.events, c.crossings, c.invalid_collisions, c.grazing,
+                                   c.global_actions, c.particle_kicks, c.reorders});
+  s.put(prefix + "/counters/f64", std::vector<double>{c.virial, c.energy_loss});
+}
+[[nodiscard]] inline Counters load_counters(const StateArrays& s, const std::string& prefix) {
+  const auto& u = s.get<std::uint64_t>(prefix + "/counters/u64", 8);
+  const auto& f = s.get<double>(prefix + "/counters/f64", 2);
+  return Counters{u[0], u[1], u[2], u[3], u[4], u[5], u[6], u[7], f[0], f[1]};
+}
 
 }  // namespace haff::md

@@ -197,10 +197,7 @@ StateArrays Engine<D, Rule, Thermostat>::save_state() const {
   s.put("engine/collapse", std::vector<double>{static_cast<double>(collapse_.in_block), collapse_.block_start,
                                                collapse_.reference, collapse_.last_span, collapse_.event_interval,
                                                static_cast<double>(collapse_.instant_collisions)});
-  s.put("engine/counters/u64",
-        std::vector<std::uint64_t>{ctr_.collisions, ctr_.events, ctr_.crossings, ctr_.invalid_collisions, ctr_.grazing,
-                                   ctr_.global_actions, ctr_.particle_kicks, ctr_.reorders});
-  s.put("engine/counters/f64", std::vector<double>{ctr_.virial, ctr_.energy_loss});
+  save_counters(s, "engine", ctr_);
 
   std::vector<double> x(n_ * D), v(n_ * D), t(n_), coll(n_), cross(n_);
   std::vector<std::uint64_t> id(n_), count(n_), partner_count(n_);
@@ -280,18 +277,7 @@ void Engine<D, Rule, Thermostat>::load_state(const StateArrays& s) {
   collapse_.last_span = col[3];
   collapse_.event_interval = col[4];
   collapse_.instant_collisions = static_cast<std::uint64_t>(col[5]);
-  const auto& cu = s.get<std::uint64_t>("engine/counters/u64", 8);
-  ctr_.collisions = cu[0];
-  ctr_.events = cu[1];
-  ctr_.crossings = cu[2];
-  ctr_.invalid_collisions = cu[3];
-  ctr_.grazing = cu[4];
-  ctr_.global_actions = cu[5];
-  ctr_.particle_kicks = cu[6];
-  ctr_.reorders = cu[7];
-  const auto& cf = s.get<double>("engine/counters/f64", 2);
-  ctr_.virial = cf[0];
-  ctr_.energy_loss = cf[1];
+  ctr_ = load_counters(s, "engine");
 
   const auto& x = s.get<double>("particles/position", n_, D);
   const auto& v = s.get<double>("particles/velocity", n_, D);

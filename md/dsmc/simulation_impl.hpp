@@ -269,10 +269,7 @@ StateArrays Simulation<D, Kernel, Thermostat>::save_state() const {
                                           refresh_energy_high_, pending_beyond_mark_ ? 1.0 : 0.0});
   s.put("dsmc/majorant", majorant_.scalars());
   s.put("dsmc/fast", std::vector<std::uint64_t>(majorant_.fast_list().begin(), majorant_.fast_list().end()));
-  s.put("dsmc/counters/u64",
-        std::vector<std::uint64_t>{ctr_.collisions, ctr_.events, ctr_.crossings, ctr_.invalid_collisions, ctr_.grazing,
-                                   ctr_.global_actions, ctr_.particle_kicks, ctr_.reorders});
-  s.put("dsmc/counters/f64", std::vector<double>{ctr_.virial, ctr_.energy_loss});
+  save_counters(s, "dsmc", ctr_);
   s.put("dsmc/scheme", std::vector<std::uint64_t>{stats_.candidates, stats_.rate_changes, stats_.bound_refreshes,
                                                   total_collisions_, next_refresh_});
   const RandomStream::Position pos = rng_.position();
@@ -341,18 +338,7 @@ void Simulation<D, Kernel, Thermostat>::load_state(const StateArrays& s) {
   refresh_energy_low_ = clock[5];
   refresh_energy_high_ = clock[6];
   pending_beyond_mark_ = clock[7] != 0.0;
-  const auto& cu = s.get<std::uint64_t>("dsmc/counters/u64", 8);
-  ctr_.collisions = cu[0];
-  ctr_.events = cu[1];
-  ctr_.crossings = cu[2];
-  ctr_.invalid_collisions = cu[3];
-  ctr_.grazing = cu[4];
-  ctr_.global_actions = cu[5];
-  ctr_.particle_kicks = cu[6];
-  ctr_.reorders = cu[7];
-  const auto& cf = s.get<double>("dsmc/counters/f64", 2);
-  ctr_.virial = cf[0];
-  ctr_.energy_loss = cf[1];
+  ctr_ = load_counters(s, "dsmc");
   const auto& sc = s.get<std::uint64_t>("dsmc/scheme", 5);
   stats_ = SchemeStats{sc[0], sc[1], sc[2]};
   total_collisions_ = sc[3];

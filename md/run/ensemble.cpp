@@ -19,18 +19,30 @@ std::vector<std::int64_t> realisations_of(const config::RunConfig& c) {
   return out;
 }
 
-RunCheckpoint checkpoint_of(const config::RunConfig& config, const EnsembleRun& run, const RunOptions& options,
-                            const std::vector<std::int64_t>& assigned) {
+namespace {
+
+// The checkpoint of the finished part of a run (the caller adds the states in flight, if any).
+RunCheckpoint finished_checkpoint(const config::RunConfig& config, const RunOptions& options,
+                                  const std::vector<std::int64_t>& assigned, const io::EnsembleResults& results,
+                                  const std::map<std::int64_t, RealisationTotals>& totals,
+                                  const std::vector<Snapshot>& snapshots) {
   RunCheckpoint c;
   c.config = config;
   c.force = options.force;
   c.rank = options.rank;
   c.ranks = options.ranks;
   c.assigned = assigned;
-  c.finished = run.results;
-  c.totals = run.totals;
-  c.snapshots = run.snapshots;
+  c.finished = results;
+  c.totals = totals;
+  c.snapshots = snapshots;
   return c;
+}
+
+}  // namespace
+
+RunCheckpoint checkpoint_of(const config::RunConfig& config, const EnsembleRun& run, const RunOptions& options,
+                            const std::vector<std::int64_t>& assigned) {
+  return finished_checkpoint(config, options, assigned, run.results, run.totals, run.snapshots);
 }
 
 namespace {
@@ -216,15 +228,7 @@ EnsembleRun run_ensemble(const config::RunConfig& given, const RunOptions& optio
     if (gathering != 0 && !s.stop && std::all_of(s.active.begin(), s.active.end(), [&](const auto& a) {
           return a.second.generation >= gathering;
         })) {
-      RunCheckpoint c;
-      c.config = config;
-      c.force = options.force;
-      c.rank = options.rank;
-      c.ranks = options.ranks;
-      c.assigned = assigned;
-      c.finished = s.results;
-      c.totals = s.totals;
-      c.snapshots = s.snapshots;
+      RunCheckpoint c = finished_checkpoint(config, options, assigned, s.results, s.totals, s.snapshots);
       c.in_flight = s.states;
       // Deposits of running realisations are not needed again; states still to resume from are.
       for (const auto& [r, a] : s.active) s.states.erase(r);
