@@ -176,3 +176,44 @@ def plateau(series: Series, tau_from: float, column: int | None = None) -> tuple
     per = np.nanmean(v, axis=1)
     R = len(per)
     return float(per.mean()), (float(per.std(ddof=1) / math.sqrt(R)) if R > 1 else math.nan)
+
+
+# --- EDMD against DSMC ------------------------------------------------------------------------
+
+# Largest relative standard error of either C-bar at a lag that edmd_over_dsmc() compares.
+MAX_RELATIVE_ERROR = 0.1
+
+
+def edmd_over_dsmc(edmd: Result, dsmc: Result, lags: list[float]) -> list[dict]:
+    """C-bar of EDMD over C-bar of DSMC, minus 1, at the given lags, for every common waiting time.
+
+    The two ensembles are independent (different solvers, different random numbers), so the
+    standard errors of the two means combine in quadrature. The error of the ratio is first order
+    in them, which holds only while both are small, so a lag is kept only where both curves are
+    resolved to within MAX_RELATIVE_ERROR (further out, a curve near its noise floor makes the
+    ratio's distribution skewed and its first-order error too small)."""
+    rows = []
+    for i, w in enumerate(edmd.cbar.waiting_time):
+        j = np.flatnonzero(np.isclose(dsmc.cbar.waiting_time, w))
+        if len(j) == 0:
+            continue
+        j = int(j[0])
+        points = []
+        for lag in lags:
+            a = np.flatnonzero(np.isclose(edmd.cbar.lag, lag))
+            b = np.flatnonzero(np.isclose(dsmc.cbar.lag, lag))
+            if len(a) == 0 or len(b) == 0:
+                continue
+            a, b = int(a[0]), int(b[0])
+            if edmd.cbar.count[i][a] == 0 or dsmc.cbar.count[j][b] == 0:
+                continue
+            ce, ee = float(edmd.cbar.value[i][a]), float(edmd.cbar.error[i][a])
+            cd, ed = float(dsmc.cbar.value[j][b]), float(dsmc.cbar.error[j][b])
+            if not (ce > 0 and cd > 0 and ee <= MAX_RELATIVE_ERROR * ce and ed <= MAX_RELATIVE_ERROR * cd):
+                continue
+            q = ce / cd
+            err = q * math.hypot(ee / ce, ed / cd)
+            points.append({"lag": float(lag), "edmd": ce, "edmd_err": ee, "dsmc": cd, "dsmc_err": ed,
+                           "ratio_minus_1": q - 1, "err": err, "z": (q - 1) / err if err > 0 else math.nan})
+        rows.append({"tau_w": float(w), "points": points})
+    return rows

@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis import time_at  # noqa: E402
+from analysis import MAX_RELATIVE_ERROR, time_at  # noqa: E402
 
 plt.rcParams.update({"font.size": 9, "axes.titlesize": 9, "legend.fontsize": 7, "figure.dpi": 100,
                      "savefig.dpi": 150, "lines.linewidth": 1.2})
@@ -112,7 +112,15 @@ def positive(y, e):
     return np.isfinite(y) & (y > 0) & (y > e)
 
 
-def panel_cbar(ax, res, th, r: float, clock: str, free=None):
+def _until_noise(y, e):
+    """Mask of the points before a curve first falls into the noise (see positive())."""
+    keep = positive(y, e)
+    if not keep.all():
+        keep[int(np.argmin(keep)):] = False
+    return keep
+
+
+def panel_cbar(ax, res, th, r: float, clock: str, free=None, dsmc=None):
     cb = res.cbar
     floor = noise_floor(res)
     ws = cb.waiting_time
@@ -121,11 +129,7 @@ def panel_cbar(ax, res, th, r: float, clock: str, free=None):
         col = W_COLOURS[k % len(W_COLOURS)]
         ok = (cb.count[k] > 0)
         lag, y, e = cb.lag[ok], cb.value[k][ok], cb.error[k][ok]
-        keep = positive(y, e)
-        # stop a curve at its first point that falls into the noise
-        if not keep.all():
-            first_bad = int(np.argmin(keep))
-            keep[first_bad:] = False
+        keep = _until_noise(y, e)
         if clock == "tau":
             x = lag
         else:
@@ -140,15 +144,20 @@ def panel_cbar(ax, res, th, r: float, clock: str, free=None):
         if free is not None and k in free[1]:
             fcb = free[0].cbar
             fy, fe = fcb.value[k], fcb.error[k]
-            fk = positive(fy, fe)
-            if not fk.all():
-                fk[int(np.argmin(fk)):] = False
+            fk = _until_noise(fy, fe)
             if clock == "tau":
                 fx = fcb.lag
             else:
                 ft = time_at(free[0], np.round(w + fcb.lag, 10)).mean(axis=0)
                 fx = ft - time_at(free[0], np.array([w])).mean()
             ax.plot(fx[fk], fy[fk], ":", color=col, lw=1.6)
+        if dsmc is not None and clock == "tau":
+            j = np.flatnonzero(np.isclose(dsmc.cbar.waiting_time, w))
+            if len(j):
+                dy, de = dsmc.cbar.value[int(j[0])], dsmc.cbar.error[int(j[0])]
+                dk = _until_noise(dy, de)
+                ax.plot(dsmc.cbar.lag[dk], dy[dk], ls=(0, (4, 2)), color=col, lw=0.8,
+                        label="DSMC, same protocol" if k == 0 else None)
     if clock == "tau":
         hs = th["vacf_hs"]["curves"][0]
         mx = th["vacf_mx"]["curves"][0]
@@ -168,17 +177,20 @@ def panel_cbar(ax, res, th, r: float, clock: str, free=None):
     ax.set_title(f"r = {r:.2f}")
 
 
-def fig_cbar(heated: dict, th: dict, meta: dict, out_dir: Path, rs: list[float], name: str, clock: str) -> list[Path]:
+def fig_cbar(heated: dict, th: dict, meta: dict, out_dir: Path, rs: list[float], name: str, clock: str,
+             dsmc: dict | None = None) -> list[Path]:
     rs = [r for r in rs if r in heated]
     if not rs:
         return []
     fig, axes = plt.subplots(1, len(rs), figsize=(5.0 * len(rs), 3.8), squeeze=False)
     for ax, r in zip(axes[0], rs):
-        panel_cbar(ax, heated[r], th[r], r, clock)
+        panel_cbar(ax, heated[r], th[r], r, clock, dsmc=(dsmc or {}).get(r))
     axes[0][0].legend(loc="upper right")
     number = "3" if name.startswith("fig3") else "4"
     if clock == "tau":
         what = r"collision clock: molecular chaos predicts one curve $e^{-\gamma(\tau-\tau_w)}$ for every $\tau_w$"
+        if dsmc:
+            what += "; thin dashed: DSMC (molecular chaos exact)"
     else:
         what = r"real time; dashed: theory $e^{-\gamma(\tau(t)-\tau_w)}$ with $\tau(t)$ of the heated ODE"
     fig.suptitle(f"Fig. {number}{'' if clock == 'tau' else ' (t clock)'}: " + what + f"\n({scale_note(meta)})",
@@ -232,15 +244,18 @@ def fig_rates(rates: dict, meta: dict, out_dir: Path, window: str) -> list[Path]
     """rates[(kind, r)] = list of rows {tau_w, tau, tau_err, t, t_err, theory_tau, theory_t, maxwell}."""
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.8))
     rs = sorted({r for (_, r) in rates})
-    dx = {"heated": -1.5, "free": 1.5}
+    dx = {"heated": -1.5, "free": 1.5, "dsmc": 0.0}
+    marker = {"heated": "o", "free": "s", "dsmc": "^"}
+    words = {"heated": "heated", "free": "free cooling", "dsmc": "heated, DSMC"}
     for (kind, r), rows in sorted(rates.items()):
         c = r_colour(r)
         w = np.array([x["tau_w"] for x in rows])
-        mk = dict(marker="o" if kind == "heated" else "s", mfc=c if kind == "heated" else "white", color=c, ls="none",
-                  ms=4, capsize=2)
-        lab = f"r = {r:.2f} {'heated' if kind == 'heated' else 'free cooling'}"
+        mk = dict(marker=marker[kind], mfc=c if kind == "heated" else "white", color=c, ls="none", ms=4, capsize=2)
+        lab = f"r = {r:.2f} {words[kind]}"
         a1.errorbar(w + dx[kind], [x["tau"] for x in rows], [x["tau_err"] for x in rows], label=lab, **mk)
         a2.errorbar(w + dx[kind], [x["t"] for x in rows], [x["t_err"] for x in rows], **mk)
+        if kind == "dsmc":
+            continue  # the heated theory, drawn once
         ls = "-" if kind == "heated" else ":"
         a1.plot(w, [x["theory_tau"] for x in rows], ls, color=c, lw=0.8)
         a2.plot(w, [x["theory_t"] for x in rows], ls, color=c, lw=0.8)
@@ -260,3 +275,41 @@ def fig_rates(rates: dict, meta: dict, out_dir: Path, window: str) -> list[Path]
                  fontsize=9)
     fig.tight_layout()
     return save(fig, out_dir, "figS2_decay_rates")
+
+
+# --- Supplementary: EDMD against DSMC, the same heated protocol ------------------------------------
+
+def fig_edmd_vs_dsmc(heated: dict, dsmc: dict, meta: dict, out_dir: Path) -> list[Path]:
+    """C-bar of EDMD over C-bar of DSMC, minus 1, against the lag: what velocity correlations add to
+    molecular chaos, with the Boltzmann-level departures from first Sonine divided out."""
+    rs = [r for r in sorted(heated) if r in dsmc]
+    if not rs:
+        return []
+    fig, axes = plt.subplots(1, len(rs), figsize=(3.6 * len(rs), 3.4), squeeze=False, sharey=True)
+    for ax, r in zip(axes[0], rs):
+        e, d = heated[r].cbar, dsmc[r].cbar
+        for k, w in enumerate(e.waiting_time):
+            j = np.flatnonzero(np.isclose(d.waiting_time, w))
+            if not len(j) or not np.array_equal(e.lag, d.lag):
+                continue
+            j = int(j[0])
+            # Only where both curves are resolved well enough for a first-order ratio error
+            # (analysis.edmd_over_dsmc, whose numbers the report lists).
+            keep = ((e.count[k] > 0) & (d.count[j] > 0) & (e.value[k] > 0) & (d.value[j] > 0)
+                    & (e.error[k] <= MAX_RELATIVE_ERROR * e.value[k]) & (d.error[j] <= MAX_RELATIVE_ERROR * d.value[j]))
+            q = e.value[k][keep] / d.value[j][keep]
+            err = q * np.hypot(e.error[k][keep] / e.value[k][keep], d.error[j][keep] / d.value[j][keep])
+            band(ax, e.lag[keep], 100 * (q - 1), 100 * err, W_COLOURS[k % len(W_COLOURS)],
+                 label=rf"$\tau_w$ = {w:g}")
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set_xlim(0, 8)
+        ax.set_ylim(-15, 15)
+        ax.set_xlabel(r"$\tau-\tau_w$ (collisions per particle)")
+        ax.set_title(f"r = {r:.2f}")
+    axes[0][0].set_ylabel(r"$\bar C_{\rm EDMD} / \bar C_{\rm DSMC} - 1$ (%)")
+    axes[0][0].legend(loc="upper left", fontsize=6)
+    fig.suptitle("Supplementary Fig. S3: EDMD over DSMC (molecular chaos exact), the same heated protocol; "
+                 f"bands: ±1 combined standard error; shown while both errors are below {MAX_RELATIVE_ERROR:.0%} "
+                 f"({scale_note(meta)})", fontsize=9)
+    fig.tight_layout()
+    return save(fig, out_dir, "figS3_edmd_vs_dsmc")

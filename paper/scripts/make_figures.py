@@ -8,6 +8,7 @@ Environment (all optional; `make figures VAR=value` passes them through):
   A partial run (any of these three) caches in out/paper/<scale>-R<k>-tau<x>/ and draws into
   out/figures/<scale>-R<k>-tau<x>-r<a>/, never mixing with the full scale's results.
   FREE=0|1       skip (0) or run (1) the free-cooling companions (default: paper/protocol.toml)
+  DSMC=0|1       skip (0) or run (1) the DSMC companions (default: paper/protocol.toml)
   THREADS=k      realisations run at once (default: the scale's, 2)
   FORCE=1        re-run a run whose cached output or checkpoint has another configuration
   PAPER_OUT      cache root instead of out/paper;  PAPER_FIGURES  figure directory instead of out/figures
@@ -90,6 +91,10 @@ def main() -> int:
     if free_env not in ("", "0", "1"):
         raise SystemExit(f"make figures: FREE={free_env!r}: give 0 or 1")
     free_cooling = None if free_env == "" else free_env == "1"
+    dsmc_env = os.environ.get("DSMC", "").strip()
+    if dsmc_env not in ("", "0", "1"):
+        raise SystemExit(f"make figures: DSMC={dsmc_env!r}: give 0 or 1")
+    with_dsmc = None if dsmc_env == "" else dsmc_env == "1"
     force = os.environ.get("FORCE", "") == "1"
     scale = proto.scale_of(protocol, scale_name, realisations=R, threads=threads, tau_max=tau_max)
 
@@ -104,7 +109,7 @@ def main() -> int:
     out_dir.mkdir(parents=True, exist_ok=True)
     fig_dir.mkdir(parents=True, exist_ok=True)
 
-    plan = proto.runs(protocol, scale, out_dir, only_r=only_r, free_cooling=free_cooling)
+    plan = proto.runs(protocol, scale, out_dir, only_r=only_r, free_cooling=free_cooling, dsmc=with_dsmc)
     runner.say(f"SCALE={scale_name}: N = {scale.N:,}, {scale.realisations} realisations, tau_max = {scale.tau_max:g}, "
                f"r = {sorted({run.r for run in plan})}, {len(plan)} runs; results in {out_dir}, figures in {fig_dir}")
 
@@ -119,15 +124,14 @@ def main() -> int:
     # 2. results and the shared-state check
     runner.say("reading results")
     results = {name: analysis.load(p) for name, p in paths.items()}
-    shared = analysis.shared_state_check(results)
-    if not shared["ok"]:
-        bad = [n for n, v in shared["runs"].items() if not v["moments_at_tau0_identical"] or v["snapshot_identical"] is False]
-        raise SystemExit("make figures: the runs did not start production from identical equilibrated states "
-                         f"({', '.join(bad)} differ from {shared['reference']}); the protocol's shared state is broken")
-    runner.say(f"shared equilibrated states: identical across {len(results)} runs "
-               f"({shared['realisations']} realisations each, moments at tau = 0 and realisation 0's snapshot)")
+    kinds = {run.name: run.kind for run in plan}
+    # EDMD runs share EDMD's equilibrated states, DSMC runs DSMC's (the two solvers draw differently).
+    shared = check_shared({n: res for n, res in results.items() if kinds[n] != "dsmc"}, "realisation 0's snapshot")
+    dsmc_results = {n: res for n, res in results.items() if kinds[n] == "dsmc"}
+    shared_dsmc = check_shared(dsmc_results, "no snapshot: DSMC has no positions") if dsmc_results else None
     heated = {run.r: results[run.name] for run in plan if run.kind == "heated"}
     free = {run.r: results[run.name] for run in plan if run.kind == "free"}
+    dsmc = {run.r: results[run.name] for run in plan if run.kind == "dsmc"}
 
     # 3. theory
     runner.say("theory curves (haff theory)")
@@ -154,7 +158,7 @@ def main() -> int:
     windows = {k: tuple(v) for k, v in protocol.get("analysis", {}).get("fit_windows",
                                                                         {"early": [0, 2], "later": [2, 6]}).items()}
     plateau_from = float(protocol.get("analysis", {}).get("plateau_from", 0.5))
-    numbers = compute_numbers(heated, free, th, th_free, windows, plateau_from)
+    numbers = compute_numbers(heated, free, dsmc, th, th_free, windows, plateau_from)
 
     # 5. figures
     runner.say(f"figures -> {fig_dir}")
@@ -163,13 +167,15 @@ def main() -> int:
     made += figures.fig_temperature(heated, th, meta, fig_dir, loglog=False)
     made += figures.fig_temperature(heated, th, meta, fig_dir, loglog=True)
     rs = sorted(heated)
-    made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r <= 0.851], "fig3_cbar_tau", "tau")
-    made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r > 0.851], "fig4_cbar_tau", "tau")
+    made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r <= 0.851], "fig3_cbar_tau", "tau", dsmc)
+    made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r > 0.851], "fig4_cbar_tau", "tau", dsmc)
     made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r <= 0.851], "fig3_cbar_t", "t")
     made += figures.fig_cbar(heated, th, meta, fig_dir, [r for r in rs if r > 0.851], "fig4_cbar_t", "t")
     if free:
         made += figures.fig_constant_r(heated, free, th, meta, fig_dir)
     made += figures.fig_rates(numbers["rates"]["early"]["table"], meta, fig_dir, str(list(windows["early"])))
+    if dsmc:
+        made += figures.fig_edmd_vs_dsmc(heated, dsmc, meta, fig_dir)
     for p in made:
         if p.suffix == ".png":
             runner.say(f"  wrote {p.relative_to(fig_dir.parent) if fig_dir.parent in p.parents else p}")
@@ -191,7 +197,7 @@ def main() -> int:
     timing["total_s"] = time.monotonic() - started
     context = {"scale": tag, "scale_name": scale_name, "N": scale.N, "realisations": scale.realisations,
                "tau_max": scale.tau_max, "tau_w": scale.tau_w, "threads": scale.threads, "runs": runs_info,
-               "shared": shared, "numbers": numbers, "timing": timing, "protocol_path": str(protocol_path),
+               "shared": shared, "shared_dsmc": shared_dsmc, "numbers": numbers, "timing": timing, "protocol_path": str(protocol_path),
                "protocol": protocol, "config_example": next(iter(heated.values())).config, "partial": partial,
                "figures": [p for p in made if p.suffix == ".png"], "fig_dir": str(fig_dir), "out_dir": str(out_dir),
                "windows": {k: list(v) for k, v in windows.items()}}
@@ -218,8 +224,28 @@ def _jsonable(x):
     return x
 
 
-def compute_numbers(heated, free, th, th_free, windows, plateau_from) -> dict:
-    out: dict = {"temperature": {}, "rates": {}}
+def check_shared(results: dict, what: str) -> dict:
+    """The shared-state check over one solver's runs; stops the pipeline when it fails."""
+    shared = analysis.shared_state_check(results)
+    if not shared["ok"]:
+        bad = [n for n, v in shared["runs"].items() if not v["moments_at_tau0_identical"] or v["snapshot_identical"] is False]
+        raise SystemExit("make figures: the runs did not start production from identical equilibrated states "
+                         f"({', '.join(bad)} differ from {shared['reference']}); the protocol's shared state is broken")
+    runner.say(f"shared equilibrated states: identical across {len(results)} runs "
+               f"({shared['realisations']} realisations each, moments at tau = 0; {what})")
+    return shared
+
+
+# Lags (collisions per particle) at which EDMD's C-bar is compared with DSMC's: the early window,
+# the later window and beyond (paper/protocol.toml [analysis]).
+COMPARISON_LAGS = [1.0, 2.0, 4.0, 6.0, 8.0]
+
+
+def compute_numbers(heated, free, dsmc, th, th_free, windows, plateau_from) -> dict:
+    out: dict = {"temperature": {}, "rates": {}, "edmd_vs_dsmc": {}}
+    for r, res in dsmc.items():
+        if r in heated:
+            out["edmd_vs_dsmc"][r] = analysis.edmd_over_dsmc(heated[r], res, COMPARISON_LAGS)
     for r, res in heated.items():
         T0 = res.config["initial"]["T0"]
         tau_max = res.temperature.tau[-1]
@@ -241,7 +267,7 @@ def compute_numbers(heated, free, th, th_free, windows, plateau_from) -> dict:
         }
     for wname, window in windows.items():
         table: dict = {}
-        for kind, group, thg in (("heated", heated, th), ("free", free, th_free)):
+        for kind, group, thg in (("heated", heated, th), ("free", free, th_free), ("dsmc", dsmc, th)):
             for r, res in group.items():
                 rows = []
                 curves = {round(c["tau_w"], 9): c for c in thg[r]["vacf_hs"]["curves"]}

@@ -1,7 +1,8 @@
 """The paper's protocol (paper/protocol.toml) turned into one `haff run` configuration per run.
 
-A run is either the heated protocol at one restitution coefficient ("heated_r0.80") or its
-free-cooling companion from the same equilibrated states ("free_r0.80"). The configuration is
+A run is either the heated protocol at one restitution coefficient ("heated_r0.80"), its
+free-cooling companion from the same equilibrated states ("free_r0.80"), or the heated protocol
+solved by DSMC, with molecular chaos exact ("dsmc_r0.80"). The configuration is
 plain TOML written by `toml_text`; haff checks it (`haff run CONFIG --check`).
 """
 
@@ -25,8 +26,8 @@ class Scale:
 
 @dataclass
 class Run:
-    name: str  # heated_r0.80, free_r0.80
-    kind: str  # "heated" or "free"
+    name: str  # heated_r0.80, free_r0.80, dsmc_r0.80
+    kind: str  # "heated", "free" or "dsmc"
     r: float
     config: dict = field(repr=False)  # the haff run configuration, section -> key -> value
 
@@ -84,7 +85,7 @@ def tau_grid(protocol: dict, tau_max: float, tau_w: list[float], lags: list[floa
 
 
 def runs(protocol: dict, scale: Scale, out_dir: Path, only_r: list[float] | None = None,
-         free_cooling: bool | None = None) -> list[Run]:
+         free_cooling: bool | None = None, dsmc: bool | None = None) -> list[Run]:
     base = protocol["run"]
     rs = [float(r) for r in protocol["protocol"]["r"]]
     if only_r:
@@ -94,14 +95,16 @@ def runs(protocol: dict, scale: Scale, out_dir: Path, only_r: list[float] | None
         rs = [r for r in rs if any(math.isclose(r, x) for x in only_r)]
     lags = lag_grid(protocol)
     with_free = protocol["protocol"].get("free_cooling", True) if free_cooling is None else free_cooling
+    with_dsmc = protocol["protocol"].get("dsmc", False) if dsmc is None else dsmc
+    kinds = ("heated",) + (("free",) if with_free else ()) + (("dsmc",) if with_dsmc else ())
     out: list[Run] = []
-    for kind in ("heated", "free") if with_free else ("heated",):
+    for kind in kinds:
         for r in rs:
             name = f"{kind}_r{r:.2f}"
             c = {section: dict(values) for section, values in base.items()}
             c["system"]["N"] = scale.N
             c["production"]["r"] = r
-            if kind == "heated":
+            if kind != "free":
                 tau_max = scale.tau_max
             else:
                 # Free cooling to the last waiting time plus the longest lag: beyond it T falls by
@@ -113,6 +116,10 @@ def runs(protocol: dict, scale: Scale, out_dir: Path, only_r: list[float] | None
             c["sampling.tau"] = {"spacing": "list", "values": tau_grid(protocol, tau_max, scale.tau_w, lags)}
             c["sampling.lag"] = {"spacing": "list", "values": [x for x in lags if x <= tau_max - min(scale.tau_w)]}
             c["ensemble"] = {"realisations": scale.realisations, "first": 0, "threads": scale.threads}
+            if kind == "dsmc":
+                # No positions in DSMC: no snapshot (the shared-state check uses the moments).
+                c["system"]["solver"] = "dsmc"
+                c["output"] = {k: v for k, v in c.get("output", {}).items() if k != "snapshots"}
             c.setdefault("output", {})["path"] = str(out_dir / f"{name}.h5")
             out.append(Run(name=name, kind=kind, r=r, config=c))
     return out

@@ -23,7 +23,8 @@ CAPTIONS = {
     "temperature Ts/T0 dotted. Lower panel: haff against the heated ODE, in per cent.",
     "fig3_cbar_tau": "Fig. 3. C̄(τ_w, τ) for r = 0.80 and 0.85 against the lag τ − τ_w (log C̄, linear lag) "
     "for each waiting time; black: hard-sphere kinetic theory exp(−γ(τ − τ_w)) with its Sonine factor; grey "
-    "dash-dot: the inelastic Maxwell model's rate (1 + r)/(2d) that the paper quotes. Curves stop where "
+    "dash-dot: the inelastic Maxwell model's rate (1 + r)/(2d) that the paper quotes; thin dashed (when the "
+    "DSMC companions ran): DSMC of the same heated protocol, molecular chaos exact. Curves stop where "
     "they reach the noise.",
     "fig4_cbar_tau": "Fig. 4. The same for r = 0.90 and 0.95.",
     "fig3_cbar_t": "Fig. 3 in real time: C̄ against t − t_w (mean production time at each sample); dashed: "
@@ -34,9 +35,14 @@ CAPTIONS = {
     "heated runs (solid with bands) against free cooling at the same r from the same equilibrated states "
     "(dotted), for three waiting times; top: collision clock, bottom: real time.",
     "figS2_decay_rates": "Supplementary Fig. S2. Fitted decay rates of C̄ in the early lag window: per "
-    "collision (left) and per unit time (right), heated (filled) and free cooling (open), with the "
+    "collision (left) and per unit time (right), heated (filled), free cooling (open squares) and DSMC of "
+    "the heated protocol (open triangles), with the "
     "theory (lines; on the right the same fit applied to the theory curves). Errors: jackknife over "
     "realisations.",
+    "figS3_edmd_vs_dsmc": "Supplementary Fig. S3. C̄ of EDMD over C̄ of DSMC (the same heated protocol, "
+    "molecular chaos exact, the same χ), minus 1, against the lag for each waiting time; bands: ±1 standard "
+    "error of the two independent ensembles combined. Zero is molecular chaos; the Sonine truncation of the "
+    "theory curves does not enter.",
 }
 
 
@@ -103,6 +109,16 @@ MODEL_ERROR = 0.03
 
 def _count_text(flags: list[bool], word: str) -> str:
     return word if all(flags) else ("no" if not any(flags) else f"{word} in {sum(flags)} of {len(flags)}")
+
+
+def _correlation_word(above: int, below: int, total: int) -> str:
+    if above and not below:
+        return f"yes at {above} of {total} points"
+    if below and not above:
+        return f"no: faster than molecular chaos at {below} of {total} points"
+    if above and below:
+        return f"mixed: slower at {above}, faster at {below} of {total} points"
+    return "not resolved"
 
 
 def verdicts(numbers: dict) -> list[dict]:
@@ -226,7 +242,28 @@ def verdicts(numbers: dict) -> list[dict]:
                   "and collides less often."),
         })
 
-    # 4. comparison with constant-r (free-cooling) systems: "the heated gas decays faster"
+    # 4. velocity correlations: EDMD against DSMC of the same protocol
+    vs = numbers.get("edmd_vs_dsmc", {})
+    pts = [(r, row["tau_w"], p) for r, rows in sorted(vs.items()) for row in rows for p in row["points"]
+           if math.isfinite(p["z"])]
+    if pts:
+        above = [x for x in pts if x[2]["z"] >= Z_FOUND]
+        below = [x for x in pts if x[2]["z"] <= -Z_FOUND]
+        spread = [100 * x[2]["ratio_minus_1"] for x in pts]
+        listed = ", ".join(f"r = {r:.2f}, τ_w = {w:g}, lag {p['lag']:g}: {100 * p['ratio_minus_1']:+.1f}% "
+                           f"({p['z']:+.1f}σ)" for r, w, p in above + below)
+        out.append({
+            "claim": "Velocity correlations (beyond molecular chaos) slow the later decay of C̄",
+            "tau": (f"<b>{_correlation_word(len(above), len(below), len(pts))}</b> — EDMD/DSMC − 1 of "
+                    f"C̄ at lags {', '.join(f'{x:g}' for x in sorted({p['lag'] for _, _, p in pts}))} ranges "
+                    f"{min(spread):+.1f}% to {max(spread):+.1f}%; ≥ {Z_FOUND:g}σ above: {len(above)}, below: "
+                    f"{len(below)}" + (f" ({listed})" if listed else "") + ". DSMC solves the Boltzmann–Enskog "
+                    "equation of the same gas, so a difference is correlations, not kinetic theory's truncation; "
+                    "the smallest resolved difference is set by the errors at each lag."),
+            "t": "— (compared in the collision clock only)",
+        })
+
+    # 5. comparison with constant-r (free-cooling) systems: "the heated gas decays faster"
     if free:
         tau_d, t_r = [], []
         for r in sorted(free):
@@ -318,8 +355,13 @@ def write_html(ctx: dict, path: Path) -> None:
     sh = ctx["shared"]
     parts.append(f"<p><b>Shared equilibrated states:</b> {'identical' if sh['ok'] else 'NOT identical'} — "
                  f"every realisation's ⟨c²⟩, ⟨c⁴⟩ and a2 at production τ = 0 and realisation 0's positions "
-                 f"and velocities agree bit for bit across {len(sh['runs']) + 1} runs (a2 at τ = 0: "
+                 f"and velocities agree bit for bit across {len(sh['runs']) + 1} EDMD runs (a2 at τ = 0: "
                  f"{', '.join(f'{x:+.4f}' for x in sh['a2_at_tau0'][:8])}{' ...' if len(sh['a2_at_tau0']) > 8 else ''}).</p>")
+    sd = ctx.get("shared_dsmc")
+    if sd:
+        parts.append(f"<p><b>DSMC companions:</b> their own equilibrated states (DSMC draws differently and has "
+                     f"no positions) are {'identical' if sd['ok'] else 'NOT identical'} across "
+                     f"{len(sd['runs']) + 1} runs (⟨c²⟩, ⟨c⁴⟩, a2 of every realisation at τ = 0).</p>")
 
     parts.append("<h2>Claims of the paper and what haff finds</h2>")
     parts.append(table(["claim", "collision clock τ", "real time t"],
@@ -347,6 +389,19 @@ def write_html(ctx: dict, path: Path) -> None:
                              pm(x["t"], x["t_err"], 3), fmt(x["theory_t"], 3)))
         parts.append(table(["run", "r", "τ_w", "rate per collision (haff)", "hard-sphere theory", "z",
                             "Maxwell model", "rate per unit time (haff)", "theory"], rows))
+
+    vs = n.get("edmd_vs_dsmc", {})
+    if vs:
+        parts.append("<h2>C̄ of EDMD against DSMC (the same heated protocol)</h2>")
+        rows = []
+        for r, lst in sorted(vs.items()):
+            for row in lst:
+                for p in row["points"]:
+                    rows.append((f"{r:.2f}", f"{row['tau_w']:g}", f"{p['lag']:g}", pm(p["edmd"], p["edmd_err"]),
+                                 pm(p["dsmc"], p["dsmc_err"]),
+                                 f"{100 * p['ratio_minus_1']:+.2f}% ± {100 * p['err']:.2f}%",
+                                 f"{p['z']:+.1f}" if math.isfinite(p["z"]) else "—"))
+        parts.append(table(["r", "τ_w", "lag", "C̄ EDMD", "C̄ DSMC", "EDMD/DSMC − 1", "z"], rows))
 
     parts.append("<h2>Figures</h2>")
     parts += [image(Path(p)) for p in ctx["figures"]]

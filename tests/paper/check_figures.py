@@ -14,12 +14,14 @@ import tomllib
 from pathlib import Path
 
 FIGURES = ["fig1_temperature_semilog", "fig2_temperature_loglog", "fig3_cbar_tau", "fig4_cbar_tau", "fig3_cbar_t",
-           "fig4_cbar_t", "figS1_heated_vs_free_cooling", "figS2_decay_rates"]
+           "fig4_cbar_t", "figS1_heated_vs_free_cooling", "figS2_decay_rates", "figS3_edmd_vs_dsmc"]
+# Four r, each heated (EDMD), free cooling (EDMD) and heated (DSMC).
+RUNS = 12
 
 
 def run(script, haff, work, extra_env=None):
     env = dict(os.environ, HAFF=str(haff), PAPER_OUT=str(work / "out"), PAPER_FIGURES=str(work / "figures"))
-    for k in ("R", "REALISATIONS", "TAU_MAX", "FREE", "THREADS", "FORCE", "PAPER_PROTOCOL"):
+    for k in ("R", "REALISATIONS", "TAU_MAX", "FREE", "DSMC", "THREADS", "FORCE", "PAPER_PROTOCOL"):
         env.pop(k, None)
     env.update(extra_env or {})
     return subprocess.run([str(script), str(haff.parent.parent), "test"], env=env, capture_output=True, text=True)
@@ -53,7 +55,11 @@ def main():
         fail("report.html refers to external resources or has scripts")
     summary = json.loads((figs / "summary.json").read_text())
     if not summary["shared"]["ok"] or len(summary["shared"]["runs"]) != 7:
-        fail("the eight runs do not share their equilibrated states")
+        fail("the eight EDMD runs do not share their equilibrated states")
+    if not summary["shared_dsmc"]["ok"] or len(summary["shared_dsmc"]["runs"]) != 3:
+        fail("the four DSMC runs do not share their equilibrated states")
+    if len(summary["numbers"]["edmd_vs_dsmc"]) != 4:
+        fail("summary.json lacks the EDMD-DSMC comparison of every r")
     if "running" not in p.stderr:
         fail("the first invocation did not report its runs", p)
 
@@ -61,8 +67,8 @@ def main():
     q = run(script, haff, work)
     if q.returncode != 0:
         fail(f"second make_figures.sh exited with {q.returncode}", q)
-    if q.stderr.count(": cached (") != 8 or "running (" in q.stderr:
-        fail("the second invocation did not take all eight runs from the cache", q)
+    if q.stderr.count(": cached (") != RUNS or "running (" in q.stderr:
+        fail(f"the second invocation did not take all {RUNS} runs from the cache", q)
 
     # A changed protocol is refused with a message naming the key.
     proto = tomllib.loads((script.parent / "protocol.toml").read_text())
