@@ -285,7 +285,7 @@ def fig_edmd_vs_dsmc(heated: dict, dsmc: dict, meta: dict, out_dir: Path) -> lis
     rs = [r for r in sorted(heated) if r in dsmc]
     if not rs:
         return []
-    fig, axes = plt.subplots(1, len(rs), figsize=(3.6 * len(rs), 3.4), squeeze=False, sharey=True)
+    fig, axes = plt.subplots(1, len(rs), figsize=(max(3.6 * len(rs), 6.0), 3.6), squeeze=False, sharey=True)
     for ax, r in zip(axes[0], rs):
         e, d = heated[r].cbar, dsmc[r].cbar
         for k, w in enumerate(e.waiting_time):
@@ -308,7 +308,7 @@ def fig_edmd_vs_dsmc(heated: dict, dsmc: dict, meta: dict, out_dir: Path) -> lis
         ax.set_title(f"r = {r:.2f}")
     axes[0][0].set_ylabel(r"$\bar C_{\rm EDMD} / \bar C_{\rm DSMC} - 1$ (%)")
     axes[0][0].legend(loc="upper left", fontsize=6)
-    fig.suptitle("Supplementary Fig. S3: EDMD over DSMC (molecular chaos exact), the same heated protocol; "
+    fig.suptitle("Supplementary Fig. S3: EDMD over DSMC (molecular chaos exact), the same heated protocol\n"
                  f"bands: ±1 combined standard error; shown while both errors are below {MAX_RELATIVE_ERROR:.0%} "
                  f"({scale_note(meta)})", fontsize=9)
     fig.tight_layout()

@@ -6,3 +6,8 @@ add_test(NAME app.paper_figures_pipeline
                  ${CMAKE_SOURCE_DIR}/paper/make_figures.sh $<TARGET_FILE:haff>
                  ${CMAKE_CURRENT_BINARY_DIR}/paper_figures)
 set_tests_properties(app.paper_figures_pipeline PROPERTIES LABELS app TIMEOUT 120 PROCESSORS 2)
+# The controls paper/README.md quotes (paper/controls/*.toml) stay valid configurations.
+add_test(NAME app.paper_controls_valid
+         COMMAND sh -c "for f in \"$1\"/*.toml; do \"$0\" run \"$f\" --check > /dev/null || exit 1; done"
+                 $<TARGET_FILE:haff> ${CMAKE_SOURCE_DIR}/paper/controls)
+set_tests_properties(app.paper_controls_valid PROPERTIES LABELS app TIMEOUT 60)
