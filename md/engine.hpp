@@ -379,8 +379,8 @@ class Engine {
 
   // Scans M cells: the head of every non-empty cell is read and its first particle prefetched
   // before any pair is checked, so the memory accesses of different cells overlap instead of
-  // queueing behind unpredictable "is this cell empty" branches. origin_of(k) gives i's position minus the
-  // periodic shift of cell k (see check_pair). With Runs, the cells come in runs of three
+  // queueing behind unpredictable "is this cell empty" branches. origin_of(k) gives i's position
+  // minus the periodic shift of cell k (see check_pair). With Runs, the cells come in runs of three
   // consecutive indices (cell[3r + 1] = cell[3r] + 1, cell[3r + 2] = cell[3r] + 2: a row along x
   // that does not wrap), whose occupancy is read three bits at a time.
   template <int M, bool Runs, class OriginOf>

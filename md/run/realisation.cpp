@@ -178,8 +178,9 @@ class RealisationRun {
   }
 
   // The temperature shown in progress reports. It costs an O(N) pass over the velocities, which at
-  // DSMC's 0.1 us per collision would double a run if taken at every poll (every N/2 events): it is refreshed at most
-  // once per second of wall time, and at a change of phase. Results never use it (RealisationTotals measure afresh).
+  // DSMC's 0.1 us per collision would double a run if taken at every poll (every N/2 events): it
+  // is refreshed at most once per second of wall time, and at a change of phase. Results never use
+  // it (RealisationTotals measure afresh).
   [[nodiscard]] double shown_temperature() const {
     const auto now = Clock::now();
     if (!temperature_shown_ || temperature_phase_ != phase_ || now - temperature_at_ >= std::chrono::seconds(1)) {

@@ -180,40 +180,68 @@ def plateau(series: Series, tau_from: float, column: int | None = None) -> tuple
 
 # --- EDMD against DSMC ------------------------------------------------------------------------
 
-# Largest relative standard error of either C-bar at a lag that edmd_over_dsmc() compares.
+# Largest relative standard error of either C-bar at a lag where EDMD and DSMC are compared: the
+# ratio's error below is first order in the relative errors, which holds only while they are small
+# (further out, a curve near its noise floor makes the ratio's distribution skewed and its
+# first-order error too small).
 MAX_RELATIVE_ERROR = 0.1
 
 
-def edmd_over_dsmc(edmd: Result, dsmc: Result, lags: list[float]) -> list[dict]:
-    """C-bar of EDMD over C-bar of DSMC, minus 1, at the given lags, for every common waiting time.
+def ratio_with_error(a, ea, b, eb):
+    """a / b and its standard error from the independent standard errors of a and b (first order;
+    conservative for positively correlated a and b). Scalars or numpy arrays."""
+    q = a / b
+    return q, np.abs(q) * np.hypot(ea / a, eb / b)
 
-    The two ensembles are independent (different solvers, different random numbers), so the
-    standard errors of the two means combine in quadrature. The error of the ratio is first order
-    in them, which holds only while both are small, so a lag is kept only where both curves are
-    resolved to within MAX_RELATIVE_ERROR (further out, a curve near its noise floor makes the
-    ratio's distribution skewed and its first-order error too small)."""
+
+def welch_dof(a, ea, ra: int, b, eb, rb: int):
+    """Welch-Satterthwaite degrees of freedom of the relative error of a / b, when ea and eb are
+    standard errors of means over ra and rb independent realisations (Welch, Biometrika 34, 28
+    (1947)): with few realisations the ratio's z is Student-t distributed, not normal."""
+    ua, ub = (ea / a) ** 2, (eb / b) ** 2
+    return (ua + ub) ** 2 / (ua ** 2 / (ra - 1) + ub ** 2 / (rb - 1))
+
+
+def two_sided_p(z, dof):
+    """Two-sided p-value of a Student-t statistic z with dof degrees of freedom."""
+    from scipy.stats import t as student_t
+    return 2.0 * student_t.sf(np.abs(z), dof)
+
+
+def edmd_dsmc_curve(edmd: Result, dsmc: Result, waiting_time: float) -> dict | None:
+    """EDMD's C-bar over DSMC's, minus 1, at every lag the two share and both resolve to within
+    MAX_RELATIVE_ERROR, for one waiting time (None if DSMC lacks it). The two ensembles are
+    independent (different solvers, different random numbers), so their standard errors combine in
+    quadrature; `dof` and `p` weigh each point's z with Student's t (welch_dof)."""
+    i = np.flatnonzero(np.isclose(edmd.cbar.waiting_time, waiting_time))
+    j = np.flatnonzero(np.isclose(dsmc.cbar.waiting_time, waiting_time))
+    if len(i) == 0 or len(j) == 0:
+        return None
+    i, j = int(i[0]), int(j[0])
+    a = [int(k) for k, lag in enumerate(edmd.cbar.lag) if np.isclose(dsmc.cbar.lag, lag).any()]
+    b = [int(np.flatnonzero(np.isclose(dsmc.cbar.lag, edmd.cbar.lag[k]))[0]) for k in a]
+    ce, ee, ne = edmd.cbar.value[i][a], edmd.cbar.error[i][a], edmd.cbar.count[i][a]
+    cd, ed, nd = dsmc.cbar.value[j][b], dsmc.cbar.error[j][b], dsmc.cbar.count[j][b]
+    keep = ((ne > 1) & (nd > 1) & (ce > 0) & (cd > 0) & (ee > 0) & (ed > 0)
+            & (ee <= MAX_RELATIVE_ERROR * ce) & (ed <= MAX_RELATIVE_ERROR * cd))
+    ce, ee, ne, cd, ed, nd = ce[keep], ee[keep], ne[keep], cd[keep], ed[keep], nd[keep]
+    q, err = ratio_with_error(ce, ee, cd, ed)
+    z = (q - 1) / err
+    dof = welch_dof(ce, ee, ne, cd, ed, nd)
+    return {"lag": edmd.cbar.lag[a][keep], "edmd": ce, "edmd_err": ee, "dsmc": cd, "dsmc_err": ed,
+            "ratio_minus_1": q - 1, "err": err, "z": z, "dof": dof, "p": two_sided_p(z, dof)}
+
+
+def edmd_over_dsmc(edmd: Result, dsmc: Result, lags: list[float]) -> list[dict]:
+    """edmd_dsmc_curve() at the given lags (those it keeps), for every waiting time of EDMD's that
+    DSMC shares: [{tau_w, points: [{lag, edmd, edmd_err, dsmc, dsmc_err, ratio_minus_1, err, z, dof,
+    p}]}]."""
     rows = []
-    for i, w in enumerate(edmd.cbar.waiting_time):
-        j = np.flatnonzero(np.isclose(dsmc.cbar.waiting_time, w))
-        if len(j) == 0:
+    for w in edmd.cbar.waiting_time:
+        c = edmd_dsmc_curve(edmd, dsmc, float(w))
+        if c is None:
             continue
-        j = int(j[0])
-        points = []
-        for lag in lags:
-            a = np.flatnonzero(np.isclose(edmd.cbar.lag, lag))
-            b = np.flatnonzero(np.isclose(dsmc.cbar.lag, lag))
-            if len(a) == 0 or len(b) == 0:
-                continue
-            a, b = int(a[0]), int(b[0])
-            if edmd.cbar.count[i][a] == 0 or dsmc.cbar.count[j][b] == 0:
-                continue
-            ce, ee = float(edmd.cbar.value[i][a]), float(edmd.cbar.error[i][a])
-            cd, ed = float(dsmc.cbar.value[j][b]), float(dsmc.cbar.error[j][b])
-            if not (ce > 0 and cd > 0 and ee <= MAX_RELATIVE_ERROR * ce and ed <= MAX_RELATIVE_ERROR * cd):
-                continue
-            q = ce / cd
-            err = q * math.hypot(ee / ce, ed / cd)
-            points.append({"lag": float(lag), "edmd": ce, "edmd_err": ee, "dsmc": cd, "dsmc_err": ed,
-                           "ratio_minus_1": q - 1, "err": err, "z": (q - 1) / err if err > 0 else math.nan})
+        points = [{key: float(c[key][k]) for key in c} for k in range(len(c["lag"]))
+                  if any(np.isclose(c["lag"][k], lag) for lag in lags)]
         rows.append({"tau_w": float(w), "points": points})
     return rows

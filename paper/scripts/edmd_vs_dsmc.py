@@ -7,7 +7,9 @@ standard error over realisations (independent within each solver, and the two so
 independent of each other) includes the correlation between waiting times of one realisation. In
 a stationary state (the elastic control, paper/controls/) the waiting times are equivalent and
 pooling them is exact; in the heated transient it averages over states, which paper/README.md
-says where it is used. The per-waiting-time comparison is the one `make figures` reports.
+says where it is used. z is weighed with Student's t at Welch's degrees of freedom
+(analysis.welch_dof): with a few realisations per solver it is not normal. The per-waiting-time
+comparison is the one `make figures` reports.
 """
 
 from __future__ import annotations
@@ -53,19 +55,22 @@ def main() -> int:
     for lag in (float(x) for x in args.lags.split(",") if x.strip()):
         ce, ee, re = pooled(edmd, waiting, lag)
         cd, ed, rd = pooled(dsmc, waiting, lag)
-        q = ce / cd
-        err = q * math.hypot(ee / ce, ed / cd)
+        q, err = analysis.ratio_with_error(ce, ee, cd, ed)
+        z = (q - 1) / err
+        dof = analysis.welch_dof(ce, ee, re, cd, ed, rd)
         rows.append({"lag": lag, "edmd": ce, "edmd_err": ee, "dsmc": cd, "dsmc_err": ed,
-                     "ratio_minus_1": q - 1, "err": err, "z": (q - 1) / err, "realisations": [re, rd]})
+                     "ratio_minus_1": float(q - 1), "err": float(err), "z": float(z), "dof": float(dof),
+                     "p": float(analysis.two_sided_p(z, dof)), "realisations": [re, rd]})
     if args.json:
         print(json.dumps({"waiting_times": waiting.tolist(), "rows": rows}))
         return 0
-    print(f"waiting times pooled: {', '.join(f'{w:g}' for w in waiting)}; realisations EDMD {rows[0]['realisations'][0]}, "
-          f"DSMC {rows[0]['realisations'][1]}")
-    print("lag   C-bar EDMD            C-bar DSMC            EDMD/DSMC - 1       z")
+    re, rd = rows[0]["realisations"]
+    print(f"waiting times pooled: {', '.join(f'{w:g}' for w in waiting)}; realisations EDMD {re}, DSMC {rd}")
+    print("lag   C-bar EDMD            C-bar DSMC            EDMD/DSMC - 1       z      dof   p (Student t)")
     for r in rows:
         print(f"{r['lag']:<5g} {r['edmd']:.5f} ± {r['edmd_err']:.5f}   {r['dsmc']:.5f} ± {r['dsmc_err']:.5f}   "
-              f"{100 * r['ratio_minus_1']:+.2f}% ± {100 * r['err']:.2f}%   {r['z']:+.1f}")
+              f"{100 * r['ratio_minus_1']:+.2f}% ± {100 * r['err']:.2f}%   {r['z']:+.1f}   {r['dof']:4.1f}  "
+              f"{r['p']:.2g}")
     return 0
 
 

@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from analysis import MAX_RELATIVE_ERROR, time_at  # noqa: E402
+from analysis import MAX_RELATIVE_ERROR, edmd_dsmc_curve, time_at  # noqa: E402
 
 plt.rcParams.update({"font.size": 9, "axes.titlesize": 9, "legend.fontsize": 7, "figure.dpi": 100,
                      "savefig.dpi": 150, "lines.linewidth": 1.2})
@@ -287,20 +287,11 @@ def fig_edmd_vs_dsmc(heated: dict, dsmc: dict, meta: dict, out_dir: Path) -> lis
         return []
     fig, axes = plt.subplots(1, len(rs), figsize=(max(3.6 * len(rs), 6.0), 3.6), squeeze=False, sharey=True)
     for ax, r in zip(axes[0], rs):
-        e, d = heated[r].cbar, dsmc[r].cbar
-        for k, w in enumerate(e.waiting_time):
-            j = np.flatnonzero(np.isclose(d.waiting_time, w))
-            if not len(j) or not np.array_equal(e.lag, d.lag):
-                continue
-            j = int(j[0])
-            # Only where both curves are resolved well enough for a first-order ratio error
-            # (analysis.edmd_over_dsmc, whose numbers the report lists).
-            keep = ((e.count[k] > 0) & (d.count[j] > 0) & (e.value[k] > 0) & (d.value[j] > 0)
-                    & (e.error[k] <= MAX_RELATIVE_ERROR * e.value[k]) & (d.error[j] <= MAX_RELATIVE_ERROR * d.value[j]))
-            q = e.value[k][keep] / d.value[j][keep]
-            err = q * np.hypot(e.error[k][keep] / e.value[k][keep], d.error[j][keep] / d.value[j][keep])
-            band(ax, e.lag[keep], 100 * (q - 1), 100 * err, W_COLOURS[k % len(W_COLOURS)],
-                 label=rf"$\tau_w$ = {w:g}")
+        for k, w in enumerate(heated[r].cbar.waiting_time):
+            c = edmd_dsmc_curve(heated[r], dsmc[r], float(w))
+            if c is not None:
+                band(ax, c["lag"], 100 * c["ratio_minus_1"], 100 * c["err"], W_COLOURS[k % len(W_COLOURS)],
+                     label=rf"$\tau_w$ = {w:g}")
         ax.axhline(0, color="k", lw=0.6)
         ax.set_xlim(0, 8)
         ax.set_ylim(-15, 15)

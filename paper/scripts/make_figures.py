@@ -197,7 +197,8 @@ def main() -> int:
     timing["total_s"] = time.monotonic() - started
     context = {"scale": tag, "scale_name": scale_name, "N": scale.N, "realisations": scale.realisations,
                "tau_max": scale.tau_max, "tau_w": scale.tau_w, "threads": scale.threads, "runs": runs_info,
-               "shared": shared, "shared_dsmc": shared_dsmc, "numbers": numbers, "timing": timing, "protocol_path": str(protocol_path),
+               "shared": shared, "shared_dsmc": shared_dsmc, "numbers": numbers, "timing": timing,
+               "protocol_path": str(protocol_path),
                "protocol": protocol, "config_example": next(iter(heated.values())).config, "partial": partial,
                "figures": [p for p in made if p.suffix == ".png"], "fig_dir": str(fig_dir), "out_dir": str(out_dir),
                "windows": {k: list(v) for k, v in windows.items()}}
@@ -231,8 +232,11 @@ def check_shared(results: dict, what: str) -> dict:
         bad = [n for n, v in shared["runs"].items() if not v["moments_at_tau0_identical"] or v["snapshot_identical"] is False]
         raise SystemExit("make figures: the runs did not start production from identical equilibrated states "
                          f"({', '.join(bad)} differ from {shared['reference']}); the protocol's shared state is broken")
-    runner.say(f"shared equilibrated states: identical across {len(results)} runs "
-               f"({shared['realisations']} realisations each, moments at tau = 0; {what})")
+    if len(results) == 1:
+        runner.say(f"shared equilibrated states: one run ({next(iter(results))}), nothing to compare")
+    else:
+        runner.say(f"shared equilibrated states: identical across {len(results)} runs "
+                   f"({shared['realisations']} realisations each, moments at tau = 0; {what})")
     return shared
 
 

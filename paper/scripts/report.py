@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
+from analysis import ratio_with_error
+
 REPO = Path(__file__).resolve().parent.parent.parent
 
 CAPTIONS = {
@@ -85,12 +87,6 @@ def weighted_constancy(values, errors):
     return float(np.sum(((v - mean) / e) ** 2)), len(v) - 1, float(v.max() - v.min())
 
 
-def _ratio(a, ea, b, eb):
-    """a/b with its error from independent errors (conservative for positively correlated a, b)."""
-    q = a / b
-    return q, abs(q) * math.hypot(ea / a, eb / b)
-
-
 def _significant(z: float, threshold: float = 3.0) -> bool:
     return math.isfinite(z) and abs(z) >= threshold
 
@@ -99,6 +95,12 @@ def _significant(z: float, threshold: float = 3.0) -> bool:
 # a set of rates counts as constant when chi^2 about their weighted mean has p > 0.01.
 Z_FOUND = 3.0
 P_CONSTANT = 0.01
+# EDMD against DSMC: a point counts as different when its two-sided Student-t p-value (Welch's
+# degrees of freedom, analysis.welch_dof) is below FAMILY_ALPHA divided by the number of points
+# compared (Bonferroni), so that with six realisations per solver, and tens of correlated points,
+# chance alone makes the verdict "yes" with probability at most FAMILY_ALPHA. The same family-wise
+# level as the validation reference (docs/validation.md).
+FAMILY_ALPHA = 0.01
 # The hard-sphere gamma is a first-Sonine result (docs/theory.md, section 6): already for elastic
 # spheres the higher Chapman-Cowling approximations change the self-diffusion coefficient by a few
 # per cent, and a fit over a lag window sees the curvature the first approximation leaves out. A
@@ -143,9 +145,9 @@ def verdicts(numbers: dict) -> list[dict]:
                 zs.append((x["tau"] - x["theory_tau"]) / x["tau_err"])
             rel.append(x["tau"] / x["theory_tau"] - 1)
         for x, y in zip(rows, later.get(("heated", r), [])):
-            q, e = _ratio(y["tau"], y["tau_err"], x["tau"], x["tau_err"])
+            q, e = ratio_with_error(y["tau"], y["tau_err"], x["tau"], x["tau_err"])
             lat_tau.append((r, x["tau_w"], q, e, y["theory_tau"] / x["theory_tau"]))
-            q, e = _ratio(y["t"], y["t_err"], x["t"], x["t_err"])
+            q, e = ratio_with_error(y["t"], y["t_err"], x["t"], x["t_err"])
             lat_t.append((r, x["tau_w"], q, e, y["theory_t"] / x["theory_t"]))
     mx = {r: rows[0]["maxwell"] for r, rows in heated.items()}
     measured = [x["tau"] for rows in heated.values() for x in rows]
@@ -245,21 +247,24 @@ def verdicts(numbers: dict) -> list[dict]:
     # 4. velocity correlations: EDMD against DSMC of the same protocol
     vs = numbers.get("edmd_vs_dsmc", {})
     pts = [(r, row["tau_w"], p) for r, rows in sorted(vs.items()) for row in rows for p in row["points"]
-           if math.isfinite(p["z"])]
+           if math.isfinite(p["p"])]
     if pts:
-        above = [x for x in pts if x[2]["z"] >= Z_FOUND]
-        below = [x for x in pts if x[2]["z"] <= -Z_FOUND]
+        level = FAMILY_ALPHA / len(pts)
+        above = [x for x in pts if x[2]["p"] < level and x[2]["z"] > 0]
+        below = [x for x in pts if x[2]["p"] < level and x[2]["z"] < 0]
         spread = [100 * x[2]["ratio_minus_1"] for x in pts]
         listed = ", ".join(f"r = {r:.2f}, τ_w = {w:g}, lag {p['lag']:g}: {100 * p['ratio_minus_1']:+.1f}% "
-                           f"({p['z']:+.1f}σ)" for r, w, p in above + below)
+                           f"({p['z']:+.1f}σ, p = {p['p']:.1g})" for r, w, p in above + below)
         out.append({
-            "claim": "Velocity correlations (beyond molecular chaos) slow the later decay of C̄",
+            "claim": "C̄ decays more slowly than molecular chaos allows (velocity correlations)",
             "tau": (f"<b>{_correlation_word(len(above), len(below), len(pts))}</b> — EDMD/DSMC − 1 of "
                     f"C̄ at lags {', '.join(f'{x:g}' for x in sorted({p['lag'] for _, _, p in pts}))} ranges "
-                    f"{min(spread):+.1f}% to {max(spread):+.1f}%; ≥ {Z_FOUND:g}σ above: {len(above)}, below: "
-                    f"{len(below)}" + (f" ({listed})" if listed else "") + ". DSMC solves the Boltzmann–Enskog "
-                    "equation of the same gas, so a difference is correlations, not kinetic theory's truncation; "
-                    "the smallest resolved difference is set by the errors at each lag."),
+                    f"{min(spread):+.1f}% to {max(spread):+.1f}%; different at the family-wise level "
+                    f"{FAMILY_ALPHA:g} (p < {level:.1g}, Student's t): {len(above)} above, {len(below)} below"
+                    + (f" ({listed})" if listed else "") + ". DSMC solves the Boltzmann–Enskog "
+                    "equation of the same gas, so a difference is correlations, not kinetic theory's truncation "
+                    "(whether they are granular needs an elastic control, paper/README.md); the smallest "
+                    "resolved difference is set by the errors at each lag."),
             "t": "— (compared in the collision clock only)",
         })
 
@@ -273,7 +278,7 @@ def verdicts(numbers: dict) -> list[dict]:
                 if x["tau_w"] == 0:
                     continue
                 tau_d.append((x["tau"] - y["tau"]) / math.hypot(x["tau_err"], y["tau_err"]))
-                q, e = _ratio(x["t"], x["t_err"], y["t"], y["t_err"])
+                q, e = ratio_with_error(x["t"], x["t_err"], y["t"], y["t_err"])
                 t_r.append((r, x["tau_w"], q, x["theory_t"] / y["theory_t"], (q - 1) / e if e > 0 else math.nan))
         faster_tau = [z for z in tau_d if z >= Z_FOUND]
         slower_tau_f = [z for z in tau_d if z <= -Z_FOUND]
@@ -400,8 +405,10 @@ def write_html(ctx: dict, path: Path) -> None:
                     rows.append((f"{r:.2f}", f"{row['tau_w']:g}", f"{p['lag']:g}", pm(p["edmd"], p["edmd_err"]),
                                  pm(p["dsmc"], p["dsmc_err"]),
                                  f"{100 * p['ratio_minus_1']:+.2f}% ± {100 * p['err']:.2f}%",
-                                 f"{p['z']:+.1f}" if math.isfinite(p["z"]) else "—"))
-        parts.append(table(["r", "τ_w", "lag", "C̄ EDMD", "C̄ DSMC", "EDMD/DSMC − 1", "z"], rows))
+                                 f"{p['z']:+.1f}" if math.isfinite(p["z"]) else "—", f"{p['dof']:.0f}",
+                                 f"{p['p']:.2g}" if math.isfinite(p["p"]) else "—"))
+        parts.append(table(["r", "τ_w", "lag", "C̄ EDMD", "C̄ DSMC", "EDMD/DSMC − 1", "z", "dof (Welch)", "p (t)"],
+                           rows))
 
     parts.append("<h2>Figures</h2>")
     parts += [image(Path(p)) for p in ctx["figures"]]

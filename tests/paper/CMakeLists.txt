@@ -11,3 +11,7 @@ add_test(NAME app.paper_controls_valid
          COMMAND sh -c "for f in \"$1\"/*.toml; do \"$0\" run \"$f\" --check > /dev/null || exit 1; done"
                  $<TARGET_FILE:haff> ${CMAKE_SOURCE_DIR}/paper/controls)
 set_tests_properties(app.paper_controls_valid PROPERTIES LABELS app TIMEOUT 60)
+# The EDMD-DSMC comparison's estimators (paper/scripts/analysis.py) on hand-worked numbers.
+add_test(NAME app.paper_analysis
+         COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analysis.py ${CMAKE_SOURCE_DIR}/paper/scripts)
+set_tests_properties(app.paper_analysis PROPERTIES LABELS app TIMEOUT 60)
