@@ -1,0 +1,49 @@
+#!/usr/bin/python3
+"""Restructuring and refactoring must not change any result: each configuration in configs/ is run
+with today's haff and compared, science datasets bit for bit (tests/app/h5compare.py), with the
+file the same fixed-seed run wrote before (data/reference/regression/<name>.h5.gz). Provenance and
+timestamps are not compared. A deliberate change of the dynamics regenerates the references with
+`compare_outputs.py HAFF WORKDIR --write` and says why in the commit message.
+Usage: compare_outputs.py HAFF WORKDIR [--write]"""
+import glob
+import gzip
+import os
+import shutil
+import subprocess
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.dirname(os.path.dirname(here))
+sys.path.insert(0, os.path.join(root, "tests", "app"))
+from h5compare import differences  # noqa: E402
+
+haff, work = sys.argv[1:3]
+write = "--write" in sys.argv[3:]
+reference_dir = os.path.join(root, "data", "reference", "regression")
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+
+configs = sorted(glob.glob(os.path.join(here, "configs", "*.toml")))
+if len(configs) < 3:
+    sys.exit(f"expected the three regression configurations in {here}/configs, found {len(configs)}")
+failures = 0
+for cfg in configs:
+    name = os.path.splitext(os.path.basename(cfg))[0]
+    out = os.path.join(work, name + ".h5")
+    subprocess.run([haff, "run", cfg, "-o", out], check=True, stderr=subprocess.DEVNULL)
+    reference = os.path.join(reference_dir, name + ".h5.gz")
+    if write:
+        with open(out, "rb") as src, gzip.GzipFile(reference, "wb", mtime=0) as dst:
+            shutil.copyfileobj(src, dst)
+        print(f"wrote {reference}")
+        continue
+    expected = os.path.join(work, name + ".reference.h5")
+    with gzip.open(reference, "rb") as src, open(expected, "wb") as dst:
+        shutil.copyfileobj(src, dst)
+    problems = differences(expected, out)
+    for p in problems:
+        print(f"{name}: {p}")
+    failures += bool(problems)
+    print(f"{name}: {'differs' if problems else 'identical'}")
+if failures:
+    sys.exit(f"{failures} of {len(configs)} regression runs differ from data/reference/regression/")
