@@ -4,7 +4,7 @@
 #include <random>
 #include <vector>
 
-#include "md/box.hpp"
+#include "md/common/box.hpp"
 
 namespace {
 

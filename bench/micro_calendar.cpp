@@ -1,6 +1,6 @@
 // Event calendar: the "hold" model of queue benchmarks (pop the earliest entry, reinsert it a
 // random exponential time later) with one entry per particle, as in the engine. The bucketed
-// calendar (md/calendar.hpp) against a binary heap with lazy deletion (std::priority_queue),
+// calendar (md/edmd/calendar.hpp) against a binary heap with lazy deletion (std::priority_queue),
 // the usual alternative.
 #include <benchmark/benchmark.h>
 
@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "md/calendar.hpp"
+#include "md/edmd/calendar.hpp"
 
 namespace {
 

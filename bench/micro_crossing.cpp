@@ -4,7 +4,7 @@
 // cells and the next crossing time.
 #include <benchmark/benchmark.h>
 
-#include "md/engine_instances.hpp"
+#include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "md/particles.hpp"
-#include "md/predict.hpp"
+#include "md/edmd/particles.hpp"
+#include "md/edmd/predict.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // The machine's memory floor under the engine's access pattern: random 64-byte lines in a working
 // set of a given size (the engine's particle blocks are 128 bytes each, 13 MB at N = 10^5 and
-// 64 MB at 5x10^5, in 2 MiB huge-page-advised memory like md/huge_buffer.hpp).
+// 64 MB at 5x10^5, in 2 MiB huge-page-advised memory like md/common/huge_buffer.hpp).
 //
 // - BM_DependentLoad: each load's address comes from the previous load (a random cyclic
 //   permutation): the full latency of one miss, the cost of a chain such as a calendar bucket or a
@@ -17,7 +17,7 @@
 #include <random>
 #include <vector>
 
-#include "md/huge_buffer.hpp"
+#include "md/common/huge_buffer.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "md/predict.hpp"
+#include "md/edmd/predict.hpp"
 #include "md/thermostats/noise.hpp"
 
 namespace {

@@ -24,7 +24,7 @@ Simulator solver_simulator() {
   s.name = "haff";
   s.description =
       "the solver system.solver names, ensembles through the run driver (md/run/ensemble.hpp): event-driven "
-      "molecular dynamics of inelastic hard spheres/disks (md/engine.hpp) or DSMC of the homogeneous "
+      "molecular dynamics of inelastic hard spheres/disks (md/edmd/engine.hpp) or DSMC of the homogeneous "
       "Boltzmann-Enskog equation (md/dsmc/)";
   s.capabilities = {capability::edmd, capability::dsmc, capability::white_noise, capability::white_noise_poisson};
   s.simulate = [](const md::config::RunConfig& c) { return md::run::run_ensemble(c).results; };

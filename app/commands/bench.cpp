@@ -22,7 +22,7 @@
 #include "app/commands/bench_thermostat.hpp"
 #include "app/commands/commands.hpp"
 #include "app/commands/process_stats.hpp"
-#include "md/engine_instances.hpp"
+#include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 
 namespace haff::app {

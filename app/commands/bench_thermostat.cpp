@@ -20,7 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands/process_stats.hpp"
-#include "md/engine_instances.hpp"
+#include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/thermostats/defaults.hpp"
 

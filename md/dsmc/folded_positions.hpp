@@ -1,5 +1,5 @@
 #pragma once
-// Positions for an observer's View<D> (md/view.hpp) when DSMC tracks them: DSMC keeps unfolded
+// Positions for an observer's View<D> (md/common/view.hpp) when DSMC tracks them: DSMC keeps unfolded
 // free-flight positions at each particle's last collision; at a sample point they are brought to
 // the sample's time and folded into the box, with the image counts kept so that
 // View::unwrapped_position gives the unfolded position back. One pass over N particles per sample;
@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "md/box.hpp"
-#include "md/vec.hpp"
-#include "md/view.hpp"
+#include "md/common/box.hpp"
+#include "md/common/vec.hpp"
+#include "md/common/view.hpp"
 
 namespace haff::md::dsmc {
 

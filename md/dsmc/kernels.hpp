@@ -28,8 +28,8 @@
 #include <string>
 #include <string_view>
 
+#include "md/common/vec.hpp"
 #include "md/dsmc/random_stream.hpp"
-#include "md/vec.hpp"
 
 namespace haff::md::dsmc {
 

@@ -37,7 +37,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "md/vec.hpp"
+#include "md/common/vec.hpp"
 
 namespace haff::md::dsmc {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The random stream of a DSMC run: Random123 Philox4x64-10 (Salmon, Moraes, Dror & Shaw, SC'11,
-// 2011) keyed on (seed, realisation, purpose) exactly like md/random.hpp's SequentialRng, but
+// 2011) keyed on (seed, realisation, purpose) exactly like md/common/random.hpp's SequentialRng, but
 // handing out 32-bit words from a buffer of 128 filled in one loop: a candidate pair costs four
 // 32-bit words, and filling the buffer in a batch lets the independent Philox blocks overlap in
 // the pipeline (about 1.3 ns per 32-bit word here against 2.6 ns one block at a time).
@@ -15,8 +15,8 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "md/random.hpp"
-#include "md/vec.hpp"
+#include "md/common/random.hpp"
+#include "md/common/vec.hpp"
 
 namespace haff::md::dsmc {
 

@@ -23,7 +23,7 @@
 //  - Thermostats act at their own times (global kicks at t = k dt, per-particle Poisson kicks)
 //    through the engine's interface (md/thermostats/none.hpp); with no geometry a kick needs no
 //    re-prediction, only a new speed bound.
-//  - Observers (md/observers/observer.hpp) are sampled at their tau and t points with the engine's
+//  - Observers (md/common/observer.hpp) are sampled at their tau and t points with the engine's
 //    semantics, through a View<D> that reads the velocity records in place (tracked positions
 //    are folded into the box at the sample, md/dsmc/folded_positions.hpp). tau = 2 (collisions) / N.
 //
@@ -43,20 +43,20 @@
 
 #include <fmt/format.h>
 
-#include "md/box.hpp"
-#include "md/counters.hpp"
+#include "md/common/box.hpp"
+#include "md/common/counters.hpp"
+#include "md/common/marks.hpp"
+#include "md/common/observer.hpp"
+#include "md/common/state_arrays.hpp"
+#include "md/common/stop.hpp"
+#include "md/common/vec.hpp"
+#include "md/common/view.hpp"
 #include "md/dsmc/folded_positions.hpp"
 #include "md/dsmc/kernels.hpp"
 #include "md/dsmc/majorant.hpp"
 #include "md/dsmc/parameters.hpp"
 #include "md/dsmc/random_stream.hpp"
-#include "md/marks.hpp"
-#include "md/observers/observer.hpp"
-#include "md/state_arrays.hpp"
-#include "md/stop.hpp"
 #include "md/thermostats/none.hpp"
-#include "md/vec.hpp"
-#include "md/view.hpp"
 
 namespace haff::md::dsmc {
 
@@ -343,7 +343,7 @@ class Simulation {
   }
   void rebuild_heap();
 
-  // md/marks.hpp: the same marks as the engine's, plus the next particle kick of a Poisson
+  // md/common/marks.hpp: the same marks as the engine's, plus the next particle kick of a Poisson
   // thermostat.
   void refresh_marks() {
     double action = never;

@@ -1,1 +1,1 @@
-target_sources(haff_md PRIVATE initial_state.cpp placement.cpp velocities.cpp)
+target_sources(haff_md_core PRIVATE initial_state.cpp placement.cpp velocities.cpp)

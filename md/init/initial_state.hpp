@@ -1,12 +1,13 @@
 #pragma once
-// Builds an engine's InitialState from the usual parameters: N particles in a cubic box at number
+// Builds an InitialState (md/common/initial_state.hpp) from the usual parameters: N particles in a cubic box at number
 // density n, random or lattice placement, velocities drawn i.i.d. and scaled to T0.
 
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
-#include "md/engine.hpp"
+#include "md/common/box.hpp"
+#include "md/common/initial_state.hpp"
 #include "md/init/placement.hpp"
 #include "md/init/velocities.hpp"
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "md/box.hpp"
-#include "md/vec.hpp"
+#include "md/common/box.hpp"
+#include "md/common/vec.hpp"
 
 namespace haff::md {
 

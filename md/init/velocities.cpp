@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "md/random.hpp"
+#include "md/common/random.hpp"
 
 namespace haff::md {
 

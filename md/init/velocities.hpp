@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "md/vec.hpp"
+#include "md/common/vec.hpp"
 
 namespace haff::md {
 

@@ -1,6 +1,6 @@
 # Output and persistence: the HDF5 wrapper, atomic files, checkpoints, the H5MD writer and reader,
 # provenance, and the merging of partial ensembles.
-target_sources(haff_md PRIVATE
+target_sources(haff_md_io PRIVATE
   h5.cpp
   atomic_file.cpp
   checkpoint.cpp
@@ -9,4 +9,3 @@ target_sources(haff_md PRIVATE
   h5md.cpp
   merge.cpp
 )
-target_link_libraries(haff_md PUBLIC hdf5::hdf5)

@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <type_traits>
 
-#include "md/vec.hpp"
-#include "md/view.hpp"
+#include "md/common/vec.hpp"
+#include "md/common/view.hpp"
 
 namespace haff::md {
 

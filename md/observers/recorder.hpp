@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "md/observers/observer.hpp"
-#include "md/state_arrays.hpp"
+#include "md/common/observer.hpp"
+#include "md/common/state_arrays.hpp"
 
 namespace haff::md {
 

@@ -30,7 +30,7 @@ ObservableEntry one_time(std::string name, std::string description, std::string 
   e.name = name;
   e.kind = ObservableKind::one_time;
   e.summary = description;
-  e.series = [=](const config::RunConfig&) {
+  e.series = [=](const RecorderOptions&) {
     return std::vector<SeriesSpec>{SeriesSpec{name, shape, description, units, components, {}}};
   };
   e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
@@ -49,7 +49,7 @@ ObservableEntry two_time(std::string name, std::string summary, std::vector<Seri
   e.name = std::move(name);
   e.kind = ObservableKind::two_time;
   e.summary = std::move(summary);
-  e.series = [series](const config::RunConfig&) { return series; };
+  e.series = [series](const RecorderOptions&) { return series; };
   e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
     return std::make_unique<R<2>>(s.clock, s.waiting, s.lags);
   };
@@ -59,17 +59,6 @@ ObservableEntry two_time(std::string name, std::string summary, std::vector<Seri
   return e;
 }
 
-HistogramShape histogram_shape(const config::RunConfig& c) {
-  const auto& h = c.sampling.histogram;
-  HistogramShape s;
-  s.bins = static_cast<std::size_t>(h.bins);
-  s.range = h.range;
-  s.scaled = h.scaled;
-  s.components = std::find(h.kinds.begin(), h.kinds.end(), "component") != h.kinds.end();
-  s.speeds = std::find(h.kinds.begin(), h.kinds.end(), "speed") != h.kinds.end();
-  return s;
-}
-
 ObservableEntry velocity_histogram() {
   ObservableEntry e;
   e.name = "velocity_histogram";
@@ -77,8 +66,8 @@ ObservableEntry velocity_histogram() {
   e.summary =
       "probability density of the velocity components (all d pooled) and of the speeds, centre-of-mass frame, "
       "divided by the thermal speed sqrt(T/m) when sampling.histogram.scaled";
-  e.series = [](const config::RunConfig& c) {
-    const HistogramShape s = histogram_shape(c);
+  e.series = [](const RecorderOptions& o) {
+    const HistogramShape& s = o.histogram;
     const std::string unit = s.scaled ? "1 (velocities in units of sqrt(T/m))" : "time / length";
     std::vector<SeriesSpec> out;
     if (s.components)
@@ -98,10 +87,10 @@ ObservableEntry velocity_histogram() {
     return out;
   };
   e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
-    return std::make_unique<VelocityHistogramRecorder<2>>(s.clock, s.points, histogram_shape(*s.config));
+    return std::make_unique<VelocityHistogramRecorder<2>>(s.clock, s.points, s.options.histogram);
   };
   e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
-    return std::make_unique<VelocityHistogramRecorder<3>>(s.clock, s.points, histogram_shape(*s.config));
+    return std::make_unique<VelocityHistogramRecorder<3>>(s.clock, s.points, s.options.histogram);
   };
   return e;
 }
@@ -207,8 +196,9 @@ const char* observable_reference_marker() {
 }
 
 std::string observable_reference_markdown() {
-  // Shapes and names with the default configuration (histograms: 100 bins, both kinds, scaled).
-  const config::RunConfig defaults{};
+  // Shapes and names with the default options (histograms: 100 bins, both kinds, scaled), which are
+  // the configuration's defaults (tests/md/observers/test_registry.cpp checks that they agree).
+  const RecorderOptions defaults{};
   std::string out = std::string(observable_reference_marker()) + "\n\n";
   out += "| observable | kind | series | value per sample | units | meaning |\n";
   out += "| --- | --- | --- | --- | --- | --- |\n";

@@ -17,8 +17,8 @@
 #include <utility>
 #include <vector>
 
-#include "md/config/config.hpp"
 #include "md/observers/recorder.hpp"
+#include "md/observers/velocity_histogram.hpp"
 
 namespace haff::md {
 
@@ -38,9 +38,15 @@ struct SeriesSpec {
   std::vector<std::pair<std::string, std::vector<double>>> constants;  // e.g. bin_edges
 };
 
-// What a factory needs: the configuration and where to sample.
+// What recorders take from the run's configuration beyond their sample points (the run driver
+// fills it from the configuration, md/run/plan.hpp: observers know no configuration keys).
+struct RecorderOptions {
+  HistogramShape histogram;
+};
+
+// What a factory needs: the options and where to sample.
 struct RecorderSetup {
-  const config::RunConfig* config = nullptr;
+  RecorderOptions options;
   Clock clock = Clock::tau;
   std::vector<double> points;         // one-time and histogram
   std::vector<double> waiting, lags;  // two-time
@@ -54,7 +60,7 @@ struct ObservableEntry {
   ObservableKind kind = ObservableKind::one_time;
   std::string summary;
   // The series a recorder of this observable fills, in the order of its records().
-  std::function<std::vector<SeriesSpec>(const config::RunConfig&)> series;
+  std::function<std::vector<SeriesSpec>(const RecorderOptions&)> series;
   RecorderFactory<2> make2 = nullptr;
   RecorderFactory<3> make3 = nullptr;
 
@@ -72,11 +78,6 @@ const std::vector<ObservableEntry>& observable_registry();
 // The entry named `name`; throws std::invalid_argument listing the known names.
 const ObservableEntry& find_observable(std::string_view name);
 std::vector<std::string> observable_names(ObservableKind kind);
-
-// The engine's clock for a configuration clock.
-[[nodiscard]] inline Clock engine_clock(config::Clock c) {
-  return c == config::Clock::tau ? Clock::tau : Clock::time;
-}
 
 // The generated table of docs/output.md (`haff run --observable-reference`), starting with the
 // marker line observable_reference_marker().

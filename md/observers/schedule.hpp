@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "md/observers/observer.hpp"
+#include "md/common/observer.hpp"
 
 namespace haff::md {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "md/observers/observer.hpp"
+#include "md/common/observer.hpp"
 #include "md/observers/schedule.hpp"
 
 namespace haff::md {

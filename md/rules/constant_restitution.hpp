@@ -4,7 +4,7 @@
 // of Granular Gases, OUP 2004, ch. 1].
 //
 // A collision rule tells the engine the restitution coefficient of each collision; the engine
-// applies the impulse. The interface (all members are used by md/engine.hpp):
+// applies the impulse. The interface (all members are used by md/edmd/engine.hpp):
 //   double restitution(i, j, t, normal_speed) const;   // 0 < r <= 1
 //   void on_collision(i, j, t);                         // after the velocities changed
 //   void resize(N); void shift_time(t0); void permute(new_to_old);
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "md/state_arrays.hpp"
+#include "md/common/state_arrays.hpp"
 
 namespace haff::md {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "md/permute.hpp"
-#include "md/state_arrays.hpp"
+#include "md/common/permute.hpp"
+#include "md/common/state_arrays.hpp"
 
 namespace haff::md {
 

@@ -1,6 +1,6 @@
 # The run driver: one realisation (equilibration, production, recorders), the ensemble over
 # threads, checkpoints and resumption.
-target_sources(haff_md PRIVATE
+target_sources(haff_md_run PRIVATE
   plan.cpp
   realisation.cpp
   checkpoint.cpp

@@ -18,11 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "md/common/state_arrays.hpp"
 #include "md/config/config.hpp"
 #include "md/io/results.hpp"
 #include "md/observers/snapshots.hpp"
 #include "md/run/realisation.hpp"
-#include "md/state_arrays.hpp"
 
 namespace haff::md::run {
 

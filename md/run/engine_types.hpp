@@ -6,7 +6,7 @@
 //
 // A new thermostat (md/thermostats/) plugs in here: one `case` in with_thermostat(), one
 // make_thermostat() overload in md/run/solvers.hpp that builds it from the configuration, and its
-// Engine instances in md/engine_instances.hpp (and DSMC instances in md/dsmc/instances.hpp).
+// Engine instances in md/edmd/instances.hpp (and DSMC instances in md/dsmc/instances.hpp).
 
 #include <cstdint>
 #include <stdexcept>

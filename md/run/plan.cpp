@@ -10,6 +10,17 @@ std::int64_t collisions_at_tau(double tau, std::int64_t N) {
   return static_cast<std::int64_t>(std::ceil(tau * static_cast<double>(N) / 2.0));
 }
 
+RecorderOptions recorder_options(const config::RunConfig& c) {
+  const auto& h = c.sampling.histogram;
+  RecorderOptions o;
+  o.histogram.bins = static_cast<std::size_t>(h.bins);
+  o.histogram.range = h.range;
+  o.histogram.scaled = h.scaled;
+  o.histogram.components = std::find(h.kinds.begin(), h.kinds.end(), "component") != h.kinds.end();
+  o.histogram.speeds = std::find(h.kinds.begin(), h.kinds.end(), "speed") != h.kinds.end();
+  return o;
+}
+
 namespace {
 
 std::vector<std::pair<std::string, std::string>> attributes_of(const SeriesSpec& s) {
@@ -25,10 +36,11 @@ void add_one_time(RunPlan& plan, const ObservableEntry& entry, config::Clock clo
   if (grid.empty()) return;
   RecorderPlan r;
   r.entry = &entry;
+  r.setup.options = recorder_options(plan.config);
   r.setup.clock = engine_clock(clock);
   r.setup.points = grid;
   r.first = plan.layout.observables.size();
-  for (const auto& spec : entry.series(plan.config)) {
+  for (const auto& spec : entry.series(r.setup.options)) {
     io::OneTimeSeries s;
     s.name = prefix + spec.name;
     s.clock = clock;
@@ -63,12 +75,13 @@ RunPlan make_plan(const config::RunConfig& config) {
       const ObservableEntry& entry = find_observable(name);
       RecorderPlan r;
       r.entry = &entry;
+      r.setup.options = recorder_options(config);
       r.setup.clock = engine_clock(s.clock);
       r.setup.waiting = s.tau_w;
       r.setup.lags = lags;
       r.dynamics = true;
       r.first = plan.layout.dynamics.size();
-      for (const auto& spec : entry.series(config)) {
+      for (const auto& spec : entry.series(r.setup.options)) {
         io::TwoTimeSeries t;
         t.name = spec.name;
         t.clock = s.clock;

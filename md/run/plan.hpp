@@ -16,7 +16,7 @@ namespace haff::md::run {
 
 struct RecorderPlan {
   const ObservableEntry* entry = nullptr;
-  RecorderSetup setup;    // setup.config is left null: set it when creating the recorder
+  RecorderSetup setup;    // options, clock and sample points, from the configuration
   bool dynamics = false;  // its series go to layout.dynamics (else layout.observables)
   std::size_t first = 0;  // index of its first series there
   std::size_t count = 0;  // number of series
@@ -35,8 +35,16 @@ struct RunPlan {
 // left out.
 RunPlan make_plan(const config::RunConfig& config);
 
+// The engine's clock for a configuration clock.
+[[nodiscard]] inline Clock engine_clock(config::Clock c) {
+  return c == config::Clock::tau ? Clock::tau : Clock::time;
+}
+
+// What the recorders take from the configuration (sampling.histogram).
+RecorderOptions recorder_options(const config::RunConfig& config);
+
 // The collision count at which the engine samples tau (the smallest C with 2 C / N >= tau; the
-// same expression as Engine's, see md/observers/observer.hpp).
+// same expression as Engine's, see md/common/observer.hpp).
 std::int64_t collisions_at_tau(double tau, std::int64_t N);
 
 }  // namespace haff::md::run

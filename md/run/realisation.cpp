@@ -127,9 +127,7 @@ class RealisationRun {
 
   void make_recorders() {
     for (const auto& p : plan_.recorders) {
-      RecorderSetup setup = p.setup;
-      setup.config = &c_;
-      recorders_.push_back(p.entry->make<D>(setup));
+      recorders_.push_back(p.entry->make<D>(p.setup));
       engine_->add_observer(*recorders_.back());
     }
     if (r_ == c_.ensemble.first && !plan_.snapshots.empty()) {

@@ -13,9 +13,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "md/common/state_arrays.hpp"
 #include "md/observers/snapshots.hpp"
 #include "md/run/plan.hpp"
-#include "md/state_arrays.hpp"
 
 namespace haff::md::run {
 

@@ -2,7 +2,7 @@
 // How the run driver (md/run/realisation.cpp) builds, restores and reconfigures each solver.
 // The driver is written once for any simulation type with the engine's interface (run(stop),
 // reset_clock(), start_thermostat(), add_observer(), view(), counters(), save_state()); the few
-// things that differ between the event-driven engine (md/engine.hpp) and the DSMC solver
+// things that differ between the event-driven engine (md/edmd/engine.hpp) and the DSMC solver
 // (md/dsmc/simulation.hpp) are the specialisations of SolverOps below.
 //
 // Both solvers start realisation k from the same velocities, md::draw_velocities(N, initial.velocity,
@@ -15,12 +15,12 @@
 
 #include <fmt/format.h>
 
+#include "md/common/state_arrays.hpp"
 #include "md/config/config.hpp"
 #include "md/dsmc/instances.hpp"
-#include "md/engine_instances.hpp"
+#include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/init/velocities.hpp"
-#include "md/state_arrays.hpp"
 
 namespace haff::md::run {
 

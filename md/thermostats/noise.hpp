@@ -12,8 +12,8 @@
 #include <string>
 #include <string_view>
 
-#include "md/random.hpp"
-#include "md/vec.hpp"
+#include "md/common/random.hpp"
+#include "md/common/vec.hpp"
 
 namespace haff::md {
 

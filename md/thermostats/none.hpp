@@ -2,7 +2,7 @@
 // No thermostat: free cooling (the homogeneous cooling state). It compiles to nothing in the
 // event loop: the engine tests the two compile-time flags below with `if constexpr`.
 //
-// The thermostat interface (see docs/engine.md, "Thermostats"), used by md/engine.hpp:
+// The thermostat interface (see docs/engine.md, "Thermostats"), used by md/edmd/engine.hpp:
 //   static constexpr bool has_global_actions;   // acts on all particles at scheduled times
 //   static constexpr bool has_particle_events;  // acts on single particles at their own times
 //   Global actions (if has_global_actions):
@@ -23,8 +23,8 @@
 #include <limits>
 #include <vector>
 
-#include "md/state_arrays.hpp"
-#include "md/vec.hpp"
+#include "md/common/state_arrays.hpp"
+#include "md/common/vec.hpp"
 
 namespace haff::md {
 

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "md/state_arrays.hpp"
+#include "md/common/state_arrays.hpp"
+#include "md/common/vec.hpp"
 #include "md/thermostats/noise.hpp"
-#include "md/vec.hpp"
 
 namespace haff::md {
 

@@ -16,11 +16,11 @@
 #include <limits>
 #include <vector>
 
-#include "md/permute.hpp"
-#include "md/state_arrays.hpp"
+#include "md/common/permute.hpp"
+#include "md/common/state_arrays.hpp"
+#include "md/common/vec.hpp"
 #include "md/thermostats/noise.hpp"
 #include "md/thermostats/white_noise.hpp"
-#include "md/vec.hpp"
 
 namespace haff::md {
 

@@ -167,7 +167,7 @@ CoolingMeasurement measure_cooling(double r, std::size_t N, double tau_relax, do
   sim.add_observer(obs);
   sim.run(StopCondition::at_tau(tau_span));
   std::vector<double> a2, rate;
-  // The exact tau of each sample, 2 C / N with C = ceil(tau N / 2) (md/observers/observer.hpp).
+  // The exact tau of each sample, 2 C / N with C = ceil(tau N / 2) (md/common/observer.hpp).
   auto exact_tau = [&](std::size_t k) {
     return 2.0 * static_cast<double>(run::collisions_at_tau(grid[k], static_cast<std::int64_t>(N))) /
            static_cast<double>(N);
@@ -242,7 +242,7 @@ void check_autocorrelation(std::uint64_t seed) {
   const std::vector<double> lags{0.1, 0.5, 1.0, 2.0, 3.0};
   std::vector<RunningStats> lnC(lags.size());
   RunningStats initial, later, slowdown;
-  // The exact lag of each sample, 2 (C(w + lag) - C(w)) / N (md/observers/observer.hpp).
+  // The exact lag of each sample, 2 (C(w + lag) - C(w)) / N (md/common/observer.hpp).
   auto exact_lag = [&](double w, double lag) {
     const auto n = static_cast<std::int64_t>(N);
     return 2.0 * static_cast<double>(run::collisions_at_tau(w + lag, n) - run::collisions_at_tau(w, n)) /

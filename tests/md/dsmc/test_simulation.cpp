@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "../engine_test_support.hpp"
 #include "md/dsmc/instances.hpp"
 #include "md/init/velocities.hpp"
 #include "md/observers/temperature.hpp"
 #include "md/thermostats/white_noise.hpp"
 #include "md/thermostats/white_noise_poisson.hpp"
+#include "tests/support/engine_test_support.hpp"
 
 namespace haff::md::dsmc {
 namespace {

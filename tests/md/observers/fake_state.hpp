@@ -6,7 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "md/view.hpp"
+#include "md/common/view.hpp"
+#include "md/edmd/particles.hpp"
 
 namespace haff::md::testing {
 
@@ -36,7 +37,7 @@ struct FakeState {
     images.clear();
   }
   [[nodiscard]] View<D> view() const {
-    return View<D>(blocks.data(), images.data(), blocks.size(), box, 1.0, mass, time, counters);
+    return View<D>(block_arrays<D>(blocks.data(), images.data()), blocks.size(), box, 1.0, mass, time, counters);
   }
 };
 

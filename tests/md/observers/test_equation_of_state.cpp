@@ -20,7 +20,7 @@
 #include <iostream>
 #include <numbers>
 
-#include "md/engine_instances.hpp"
+#include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/observers/pressure.hpp"
 #include "md/stats/summary.hpp"

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "md/engine_instances.hpp"
+#include "md/edmd/instances.hpp"
 #include "md/observers/pressure.hpp"
-#include "tests/md/engine_test_support.hpp"
+#include "tests/support/engine_test_support.hpp"
 
 namespace haff::md {
 namespace {

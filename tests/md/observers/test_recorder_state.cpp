@@ -6,10 +6,11 @@
 #include <cmath>
 #include <memory>
 
-#include "md/engine_instances.hpp"
+#include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/observers/registry.hpp"
 #include "md/observers/snapshots.hpp"
+#include "md/run/plan.hpp"
 #include "tests/md/observers/bitwise.hpp"
 
 namespace haff::md {
@@ -20,7 +21,7 @@ std::vector<std::unique_ptr<Recorder<D>>> all_recorders(const config::RunConfig&
   std::vector<std::unique_ptr<Recorder<D>>> out;
   for (const auto& entry : observable_registry()) {
     RecorderSetup s;
-    s.config = &c;
+    s.options = run::recorder_options(c);
     s.clock = Clock::tau;
     if (entry.kind == ObservableKind::two_time) {
       s.waiting = {0.0, 2.0};

@@ -8,6 +8,7 @@
 
 #include "md/config/schema.hpp"
 #include "md/observers/registry.hpp"
+#include "md/run/plan.hpp"
 
 namespace haff::md {
 namespace {
@@ -26,13 +27,13 @@ TEST(ObservableRegistry, SuppliesTheConfigurationsNames) {
 template <int D>
 void check_shapes(const ObservableEntry& e, const config::RunConfig& c) {
   RecorderSetup s;
-  s.config = &c;
+  s.options = run::recorder_options(c);
   s.points = {0.0, 1.0, 2.0};
   s.waiting = {0.0, 1.0};
   s.lags = {0.0, 0.5, 1.0, 2.0};
   const auto rec = e.make<D>(s);
   const auto records = rec->records();
-  const auto series = e.series(c);
+  const auto series = e.series(s.options);
   ASSERT_EQ(records.size(), series.size()) << e.name;
   for (std::size_t k = 0; k < series.size(); ++k) {
     std::size_t per = 1;
@@ -54,12 +55,23 @@ TEST(ObservableRegistry, EveryEntryMatchesItsDeclaredSeries) {
     check_shapes<2>(e, c);
     check_shapes<3>(e, c);
   }
-  const auto h = find_observable("velocity_histogram").series(c);
+  const auto h = find_observable("velocity_histogram").series(run::recorder_options(c));
   ASSERT_EQ(h.size(), 1u);
   EXPECT_EQ(h[0].name, "velocity_histogram/speed");
   EXPECT_EQ(h[0].value_shape, std::vector<std::size_t>{7});
   ASSERT_EQ(h[0].constants.size(), 1u);
   EXPECT_EQ(h[0].constants[0].second.size(), 8u);
+}
+
+// The generated reference of docs/output.md uses the default options; they are the configuration's.
+TEST(ObservableRegistry, DefaultOptionsAreTheConfigurationsDefaults) {
+  const RecorderOptions from_config = run::recorder_options(config::RunConfig{});
+  const RecorderOptions defaults{};
+  EXPECT_EQ(from_config.histogram.bins, defaults.histogram.bins);
+  EXPECT_EQ(from_config.histogram.range, defaults.histogram.range);
+  EXPECT_EQ(from_config.histogram.scaled, defaults.histogram.scaled);
+  EXPECT_EQ(from_config.histogram.components, defaults.histogram.components);
+  EXPECT_EQ(from_config.histogram.speeds, defaults.histogram.speeds);
 }
 
 TEST(ObservableRegistry, DocsOutputCarriesTheCurrentReference) {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "md/collapse.hpp"
+#include "md/edmd/collapse.hpp"
 #include "md/io/h5md.hpp"
 #include "md/run/ensemble.hpp"
 #include "md/run/output.hpp"

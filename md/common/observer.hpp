@@ -18,8 +18,8 @@
 #include <cstdint>
 #include <limits>
 
-#include "md/vec.hpp"
-#include "md/view.hpp"
+#include "md/common/vec.hpp"
+#include "md/common/view.hpp"
 
 namespace haff::md {
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "md/calendar.hpp"
+#include "md/edmd/calendar.hpp"
 
 namespace haff::md {
 namespace {

@@ -1,4 +1,4 @@
-#include "md/engine_instances.hpp"
+#include "md/edmd/instances.hpp"
 
 namespace haff::md {
 

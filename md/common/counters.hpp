@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "md/state_arrays.hpp"
+#include "md/common/state_arrays.hpp"
 
 namespace haff::md {
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "engine_test_support.hpp"
 #include "md/observers/temperature.hpp"
+#include "tests/support/engine_test_support.hpp"
 
 namespace haff::md {
 namespace {

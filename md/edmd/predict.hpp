@@ -13,7 +13,7 @@
 #include <cmath>
 #include <limits>
 
-#include "md/vec.hpp"
+#include "md/common/vec.hpp"
 
 namespace haff::md {
 

@@ -8,15 +8,15 @@
 #include <cstdint>
 #include <vector>
 
-#include "md/box.hpp"
-#include "md/counters.hpp"
-#include "md/particles.hpp"
-#include "md/vec.hpp"
+#include "md/common/box.hpp"
+#include "md/common/counters.hpp"
+#include "md/common/vec.hpp"
 
 namespace haff::md {
 
 // Where a view finds each particle's data: strided arrays, so that a view reads the engine's
-// 128-byte particle blocks and DSMC's 32-byte velocity records in place, without a copy.
+// 128-byte particle blocks (md/edmd/particles.hpp, block_arrays) and DSMC's 32-byte velocity records in place, without
+// a copy.
 template <int D>
 struct ParticleArrays {
   const std::byte* v = nullptr;  // Vec<D>: current velocity
@@ -29,20 +29,6 @@ struct ParticleArrays {
   std::size_t id_stride = 0;
   const std::array<std::int32_t, D>* image = nullptr;  // periodic images crossed; null: none
 
-  // The engine's layout (md/particles.hpp).
-  static ParticleArrays blocks(const ParticleBlock<D>* b, const std::array<std::int32_t, D>* images) {
-    const auto* base = reinterpret_cast<const std::byte*>(b);
-    constexpr std::size_t stride = sizeof(ParticleBlock<D>);
-    return {base + offsetof(ParticleBlock<D>, hot) + offsetof(Particle<D>, v),
-            stride,
-            base + offsetof(ParticleBlock<D>, hot) + offsetof(Particle<D>, x),
-            stride,
-            base + offsetof(ParticleBlock<D>, hot) + offsetof(Particle<D>, t),
-            stride,
-            base + offsetof(ParticleBlock<D>, slot) + offsetof(EventSlot<D>, id),
-            stride,
-            images};
-  }
   // Velocities only (positions not tracked), in identity order, `stride` bytes apart.
   static ParticleArrays velocities(const Vec<D>* first, std::size_t stride) {
     ParticleArrays a;
@@ -58,10 +44,6 @@ class View {
   View(const ParticleArrays<D>& arrays, std::size_t n, const Box<D>& box, double sigma, double mass, double time,
        const Counters& counters)
       : a_(arrays), n_(n), box_(box), sigma_(sigma), mass_(mass), t_(time), c_(counters) {}
-  // A view of the engine's particle blocks.
-  View(const ParticleBlock<D>* blocks, const std::array<std::int32_t, D>* images, std::size_t n, const Box<D>& box,
-       double sigma, double mass, double time, const Counters& counters)
-      : View(ParticleArrays<D>::blocks(blocks, images), n, box, sigma, mass, time, counters) {}
 
   static constexpr int dimension = D;
   [[nodiscard]] std::size_t size() const { return n_; }

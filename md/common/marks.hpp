@@ -1,8 +1,8 @@
 #pragma once
 // Marks of a run loop: the points at which a simulation leaves its event loop to do something
-// other than the next event. They are the stop condition (md/stop.hpp), the observers' next
+// other than the next event. They are the stop condition (md/common/stop.hpp), the observers' next
 // requested samples (in tau, counted as collisions, or in t) and the thermostat's next global
-// action. The EDMD engine (md/engine.hpp) and the DSMC simulation (md/dsmc/) share them, so the
+// action. The EDMD engine (md/edmd/engine.hpp) and the DSMC simulation (md/dsmc/) share them, so the
 // two solvers sample and stop at the same points by the same rules.
 
 #include <algorithm>
@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "md/observers/observer.hpp"
-#include "md/stop.hpp"
+#include "md/common/observer.hpp"
+#include "md/common/stop.hpp"
 
 namespace haff::md {
 

@@ -15,7 +15,7 @@
 //
 // The engine is a template on the dimension, the collision rule (md/rules/) and the thermostat
 // (md/thermostats/): the hot loop has no virtual calls. Observers (md/observers/) are called
-// only at their sample points. md/engine.cpp instantiates the standard combinations.
+// only at their sample points. md/edmd/engine.cpp instantiates the standard combinations.
 
 #include <time.h>
 
@@ -32,34 +32,25 @@
 
 #include <fmt/format.h>
 
-#include "md/box.hpp"
-#include "md/calendar.hpp"
-#include "md/cells.hpp"
-#include "md/collapse.hpp"
-#include "md/counters.hpp"
-#include "md/huge_buffer.hpp"
-#include "md/marks.hpp"
-#include "md/observers/observer.hpp"
-#include "md/particles.hpp"
-#include "md/permute.hpp"
-#include "md/predict.hpp"
-#include "md/state_arrays.hpp"
-#include "md/stop.hpp"
+#include "md/common/box.hpp"
+#include "md/common/counters.hpp"
+#include "md/common/huge_buffer.hpp"
+#include "md/common/initial_state.hpp"
+#include "md/common/marks.hpp"
+#include "md/common/observer.hpp"
+#include "md/common/permute.hpp"
+#include "md/common/state_arrays.hpp"
+#include "md/common/stop.hpp"
+#include "md/common/vec.hpp"
+#include "md/common/view.hpp"
+#include "md/edmd/calendar.hpp"
+#include "md/edmd/cells.hpp"
+#include "md/edmd/collapse.hpp"
+#include "md/edmd/particles.hpp"
+#include "md/edmd/predict.hpp"
 #include "md/thermostats/none.hpp"
-#include "md/vec.hpp"
-#include "md/view.hpp"
 
 namespace haff::md {
-
-// Positions and velocities to start from (see md/init/ for the standard draws).
-template <int D>
-struct InitialState {
-  Box<D> box;
-  double sigma = 1.0;
-  double mass = 1.0;
-  std::vector<Vec<D>> positions;
-  std::vector<Vec<D>> velocities;
-};
 
 struct EngineOptions {
   // Cell edge; 0 picks default_cell_edge() for the density.
@@ -69,7 +60,7 @@ struct EngineOptions {
   double reorder_events_per_particle = 20.0;
   // Debug: check for overlapping pairs every this many events (0: never); throws on overlap.
   std::uint64_t overlap_check_every = 0;
-  // Inelastic-collapse detection (md/collapse.hpp).
+  // Inelastic-collapse detection (md/edmd/collapse.hpp).
   std::uint32_t collapse_block = 4096;
   double collapse_ratio = 1e-9;
 };
@@ -246,7 +237,7 @@ class Engine {
   }
 
   [[nodiscard]] View<D> view_at(double t) const {
-    return View<D>(blk_.data(), image_.data(), n_, box_, sigma_, mass_, t, ctr_);
+    return View<D>(block_arrays<D>(blk_.data(), image_.data()), n_, box_, sigma_, mass_, t, ctr_);
   }
 
   // Brings particle i's stored position to time t.
@@ -894,7 +885,7 @@ class Engine {
   void reorder(bool rebuild_calendar = true);
 
   // --- marks (stop conditions, observer samples, thermostat actions) ----------------------------
-  // md/marks.hpp: the same marks as the DSMC simulation's.
+  // md/common/marks.hpp: the same marks as the DSMC simulation's.
   void refresh_marks() {
     double action = never;
     if constexpr (Thermostat::has_global_actions) action = thermo_.next_global_time();
@@ -953,4 +944,4 @@ class Engine {
 
 }  // namespace haff::md
 
-#include "md/engine_impl.hpp"
+#include "md/edmd/engine_impl.hpp"

@@ -1,4 +1,4 @@
-#include "md/cells.hpp"
+#include "md/edmd/cells.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
 #pragma once
-// The engine instantiations compiled once into haff_md (md/engine.cpp). Including this header
+// The engine instantiations compiled once into haff_md (md/edmd/engine.cpp). Including this header
 // instead of instantiating Engine in every translation unit keeps builds fast; a new rule or
 // thermostat outside this list simply instantiates Engine itself.
 
-#include "md/engine.hpp"
+#include "md/edmd/engine.hpp"
 #include "md/rules/constant_restitution.hpp"
 #include "md/rules/tc_model.hpp"
 #include "md/thermostats/none.hpp"

@@ -7,9 +7,9 @@
 #include <string>
 #include <variant>
 
-#include "md/engine_instances.hpp"
+#include "md/common/state_arrays.hpp"
+#include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
-#include "md/state_arrays.hpp"
 
 namespace haff::md::testing {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "md/box.hpp"
+#include "md/common/box.hpp"
 
 namespace haff::md {
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "md/box.hpp"
+#include "md/common/box.hpp"
 
 namespace haff::md {
 

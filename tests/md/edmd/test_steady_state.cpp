@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "engine_test_support.hpp"
 #include "md/thermostats/defaults.hpp"
+#include "tests/support/engine_test_support.hpp"
 
 namespace haff::md {
 namespace {

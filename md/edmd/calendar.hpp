@@ -26,7 +26,7 @@
 #include <limits>
 #include <vector>
 
-#include "md/huge_buffer.hpp"
+#include "md/common/huge_buffer.hpp"
 
 namespace haff::md {
 

@@ -1,4 +1,4 @@
-#include "md/box.hpp"
+#include "md/common/box.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -10,8 +10,8 @@
 #include <numbers>
 #include <vector>
 
-#include "engine_test_support.hpp"
 #include "md/observers/temperature.hpp"
+#include "tests/support/engine_test_support.hpp"
 
 namespace haff::md {
 namespace {

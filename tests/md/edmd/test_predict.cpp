@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "md/predict.hpp"
+#include "md/edmd/predict.hpp"
 
 namespace haff::md {
 namespace {

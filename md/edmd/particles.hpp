@@ -10,14 +10,16 @@
 // own events touch.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <new>
 #include <vector>
 
-#include "md/huge_buffer.hpp"
-#include "md/permute.hpp"
-#include "md/vec.hpp"
+#include "md/common/huge_buffer.hpp"
+#include "md/common/permute.hpp"
+#include "md/common/vec.hpp"
+#include "md/common/view.hpp"
 
 namespace haff::md {
 
@@ -47,7 +49,7 @@ struct EventSlot {
   std::uint32_t partner_count = 0;
   std::array<std::int32_t, D> cell{};
   std::int32_t cell_lin = 0;        // linear index of cell
-  std::int32_t calendar_next = -1;  // calendar link and bucket (md/calendar.hpp)
+  std::int32_t calendar_next = -1;  // calendar link and bucket (md/edmd/calendar.hpp)
   std::int32_t calendar_bucket = std::numeric_limits<std::int32_t>::min();
   std::uint32_t id = 0;           // stable identity 0..N-1 (memory order changes on reordering)
   std::int8_t crossing_face = 0;  // 2 * axis + (1 if towards +, 0 if towards -)
@@ -87,5 +89,21 @@ class BlockArray {
   std::size_t n_ = 0;
   HugeBuffer<ParticleBlock<D>> data_;
 };
+
+// Where a View (md/common/view.hpp) finds the particles in the engine's blocks, read in place.
+template <int D>
+ParticleArrays<D> block_arrays(const ParticleBlock<D>* b, const std::array<std::int32_t, D>* images) {
+  const auto* base = reinterpret_cast<const std::byte*>(b);
+  constexpr std::size_t stride = sizeof(ParticleBlock<D>);
+  return {base + offsetof(ParticleBlock<D>, hot) + offsetof(Particle<D>, v),
+          stride,
+          base + offsetof(ParticleBlock<D>, hot) + offsetof(Particle<D>, x),
+          stride,
+          base + offsetof(ParticleBlock<D>, hot) + offsetof(Particle<D>, t),
+          stride,
+          base + offsetof(ParticleBlock<D>, slot) + offsetof(EventSlot<D>, id),
+          stride,
+          images};
+}
 
 }  // namespace haff::md

@@ -1,5 +1,5 @@
 #pragma once
-// Out-of-line members of Engine (md/engine.hpp): the run loop, clock reset, reordering, the
+// Out-of-line members of Engine (md/edmd/engine.hpp): the run loop, clock reset, reordering, the
 // overlap checker and checkpoint state. Included by engine.hpp; do not include directly.
 
 #include <algorithm>

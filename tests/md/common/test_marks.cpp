@@ -1,11 +1,11 @@
-// Run-loop marks shared by the EDMD engine and DSMC (md/marks.hpp).
+// Run-loop marks shared by the EDMD engine and DSMC (md/common/marks.hpp).
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <limits>
 #include <vector>
 
-#include "md/marks.hpp"
+#include "md/common/marks.hpp"
 
 namespace haff::md {
 namespace {
