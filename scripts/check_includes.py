@@ -2,7 +2,8 @@
 """Checks the include structure of md/: the graph of its subfolders (an edge a -> b when a file in
 md/a includes "md/b/...") has no cycle, and the solver core (every folder but config, io and run)
 includes neither the upper layers nor a TOML, JSON or HDF5 header, so that haff_md_core builds
-without them (md/CMakeLists.txt). Prints the offending includes and exits 1 on a violation.
+without them (md/CMakeLists.txt). Of theory/, md/ includes only the header-only closed forms
+(theory/closed_form/), and those include nothing but the standard library and each other. Prints the offending includes and exits 1 on a violation.
 Usage: check_includes.py [REPOSITORY_ROOT]"""
 import os
 import re
@@ -40,6 +41,8 @@ for dirpath, _, files in os.walk(md):
                 if folder not in UPPER and FOREIGN.match(target):
                     problems.append(f"{where}: the solver core includes <{target}>")
                 parts = target.split("/")
+                if parts[0] == "theory" and parts[1:2] != ["closed_form"]:
+                    problems.append(f"{where}: md/ includes {target}; only theory/closed_form/ is header-only")
                 if parts[0] != "md" or len(parts) < 3:
                     continue
                 to = parts[1]
@@ -47,6 +50,14 @@ for dirpath, _, files in os.walk(md):
                     problems.append(f"{where}: md/{folder} (solver core) includes md/{to}/ (upper layer)")
                 if to != folder:
                     edges.setdefault((folder, to), where)
+
+closed_form = os.path.join(root, "theory", "closed_form")
+for name in sorted(os.listdir(closed_form)):
+    with open(os.path.join(closed_form, name), encoding="utf-8") as f:
+        for number, line in enumerate(f, 1):
+            m = include.match(line)
+            if m and "/" in m.group(1) and not m.group(1).startswith("theory/closed_form/"):
+                problems.append(f"theory/closed_form/{name}:{number}: includes {m.group(1)} (standard library only)")
 
 graph = {f: sorted({b for (a, b) in edges if a == f}) for f in folders}
 state = {}

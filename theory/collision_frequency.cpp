@@ -3,14 +3,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "theory/closed_form/collisions.hpp"
+
 namespace haff::theory {
 
 double collision_frequency_unit_temperature(const Gas& gas) {
   validate(gas);
-  const double d = gas.d;
-  const double chi = contact_value(gas);
-  return 2.0 * std::pow(std::numbers::pi, 0.5 * (d - 1.0)) / std::tgamma(0.5 * d) * chi * gas.n *
-         std::pow(gas.sigma, d - 1.0) / std::sqrt(gas.mass);
+  return closed_form::collision_frequency_at_unit_temperature(gas.d, gas.n, gas.sigma, gas.mass);
 }
 
 double collision_frequency_maxwellian(const Gas& gas, double T) {

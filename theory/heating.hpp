@@ -12,16 +12,18 @@
 // white-noise driving; the uniform variance 1/12 and the factor (1 - 1/N) follow from the
 // algorithm itself.]
 
+#include "theory/closed_form/noise.hpp"
+
 namespace haff::theory {
 
 struct WhiteNoiseHeating {
-  double amplitude = 0.0;              // A (velocity^2 per unit time per unit variance)
-  double noise_variance = 1.0 / 12.0;  // s^2 of xi per component (uniform on [-1/2, 1/2])
-  long long particles = 0;             // N; 0 means the thermodynamic limit (no 1/N term)
+  double amplitude = 0.0;                                       // A (velocity^2 per unit time per unit variance)
+  double noise_variance = closed_form::uniform_noise_variance;  // s^2 of xi per component (uniform on [-1/2, 1/2])
+  long long particles = 0;                                      // N; 0 means the thermodynamic limit (no 1/N term)
 };
 
 // The variance of xi uniform on [-1/2, 1/2].
-inline constexpr double uniform_kick_variance = 1.0 / 12.0;
+inline constexpr double uniform_kick_variance = closed_form::uniform_noise_variance;
 
 // H = m A s^2 (1 - 1/N) in temperature per unit time. Throws for A < 0, s^2 <= 0, N = 1 or
 // N < 0 (N = 1 removes all the heat with the centre of mass).

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "theory/checks.hpp"
+#include "theory/closed_form/sonine.hpp"
 
 namespace haff::theory {
 
@@ -32,13 +33,7 @@ CollisionMomentCoefficients collision_moment_coefficients(int d, double r) {
 double a2_linear(int d, double r, SonineState state) {
   require_dimension(d);
   require_restitution(r);
-  const double dd = d;
-  const double numerator = 16.0 * (1.0 - r) * (1.0 - 2.0 * r * r);
-  // van Noije & Ernst, Granular Matter 1, 57 (1998).
-  const double denominator = state == SonineState::homogeneous_cooling
-                                 ? 9.0 + 24.0 * dd - r * (41.0 - 8.0 * dd) + 30.0 * r * r * (1.0 - r)
-                                 : 73.0 + 56.0 * dd - 3.0 * r * (35.0 + 8.0 * dd) + 30.0 * r * r * (1.0 - r);
-  return numerator / denominator;
+  return closed_form::a2_linear(d, r, state == SonineState::white_noise);
 }
 
 namespace {

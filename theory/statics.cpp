@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "theory/closed_form/statics.hpp"
+
 namespace haff::theory {
 
 void validate(const Gas& gas) {
@@ -16,7 +18,7 @@ void validate(const Gas& gas) {
 
 double close_packing_fraction(int d) {
   require_dimension(d);
-  return d == 3 ? std::numbers::pi / std::sqrt(18.0) : std::numbers::pi / std::sqrt(12.0);
+  return closed_form::close_packing_fraction(d);
 }
 
 double packing_fraction(int d, double n, double sigma) {
@@ -24,8 +26,7 @@ double packing_fraction(int d, double n, double sigma) {
   if (!(n >= 0.0) || !std::isfinite(n))
     throw std::invalid_argument(fmt::format("number density n = {} must be >= 0", n));
   require_positive("diameter sigma", sigma);
-  const double half_d = 0.5 * d;
-  return n * std::pow(std::numbers::pi, half_d) * std::pow(sigma, d) / (std::pow(2.0, d) * std::tgamma(half_d + 1.0));
+  return closed_form::packing_fraction(d, n, sigma);
 }
 
 double packing_fraction(const Gas& gas) {
@@ -43,8 +44,7 @@ void require_fluid_phi(int d, double phi) {
 
 double contact_value(int d, double phi) {
   require_fluid_phi(d, phi);
-  if (d == 3) return (1.0 - 0.5 * phi) / std::pow(1.0 - phi, 3);
-  return (1.0 - 7.0 * phi / 16.0) / std::pow(1.0 - phi, 2);
+  return closed_form::contact_value(d, phi);
 }
 
 double contact_value(const Gas& gas) {

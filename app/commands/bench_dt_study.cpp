@@ -23,6 +23,7 @@
 #include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/thermostats/defaults.hpp"
+#include "theory/closed_form/sonine.hpp"
 
 namespace haff::app {
 
@@ -199,7 +200,7 @@ nlohmann::json run_dt(const StudyOptions& o, double fraction) {
           {"dt", p.dt},
           {"mean_free_time_at_Ts", tmf},
           {"Ts_closed_form", Ts},
-          {"a2_van_noije_ernst", defaults::a2_white_noise(3, o.r)},
+          {"a2_van_noije_ernst", theory::closed_form::a2_linear(3, o.r, true)},
           {"N", o.N},
           {"n", o.n},
           {"r", o.r},

@@ -24,7 +24,7 @@ struct CommonOptions {
   double mass = 1.0;
   double A = 0.001;
   long long N = 500000;
-  double noise_variance = 1.0 / 12.0;
+  double noise_variance = theory::uniform_kick_variance;
   std::string sonine = "linear";
   bool json = false;
 

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "md/common/box.hpp"
+#include "theory/closed_form/statics.hpp"
 
 namespace haff::md::config {
 
@@ -29,9 +30,7 @@ double SystemConfig::number_density() const {
 }
 
 double SystemConfig::packing_fraction() const {
-  // Volume of one particle: pi sigma^3 / 6 (sphere), pi sigma^2 / 4 (disk).
-  const double v1 = d == 3 ? std::numbers::pi * sigma * sigma * sigma / 6.0 : std::numbers::pi * sigma * sigma / 4.0;
-  return number_density() * v1;
+  return theory::closed_form::packing_fraction(static_cast<int>(d), number_density(), sigma);
 }
 
 std::vector<double> GridConfig::expand() const {

@@ -10,11 +10,13 @@
 
 #include "md/config/schema.hpp"
 #include "md/thermostats/defaults.hpp"
+#include "theory/closed_form/collisions.hpp"
+#include "theory/closed_form/statics.hpp"
 
 namespace haff::md::config {
 
 double close_packing_fraction(int d) {
-  return d == 3 ? std::numbers::pi / std::sqrt(18.0) : std::numbers::pi / std::sqrt(12.0);
+  return theory::closed_form::close_packing_fraction(d);
 }
 double random_placement_limit(int d) {
   return d == 3 ? 0.3828 : 0.5470;
@@ -82,14 +84,14 @@ void resolve_dsmc(RunConfig& c) {
   } catch (const std::exception&) {
     return;
   }
-  const double phi = thermostat_defaults::packing_fraction(static_cast<int>(c.system.d), n, sigma);
+  const double phi = theory::closed_form::packing_fraction(static_cast<int>(c.system.d), n, sigma);
   if (!(n > 0.0) || !std::isfinite(n) || !(phi < close_packing_fraction(static_cast<int>(c.system.d)))) return;
   if (c.dsmc.kernel == DsmcKernel::hard_sphere && !c.dsmc.chi)
-    c.dsmc.chi = thermostat_defaults::contact_value(static_cast<int>(c.system.d), phi);
+    c.dsmc.chi = theory::closed_form::contact_value(static_cast<int>(c.system.d), phi);
   if (c.dsmc.kernel == DsmcKernel::maxwell && !c.dsmc.maxwell_frequency && c.initial.T0 > 0.0 &&
       std::isfinite(c.initial.T0))
     c.dsmc.maxwell_frequency =
-        thermostat_defaults::collision_frequency_at_unit_temperature(static_cast<int>(c.system.d), n, sigma, mass) *
+        theory::closed_form::collision_frequency_at_unit_temperature(static_cast<int>(c.system.d), n, sigma, mass) *
         std::sqrt(c.initial.T0);
 }
 

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "theory/closed_form/statics.hpp"
+
 namespace haff::md {
 
 Placement parse_placement(std::string_view value, std::string_view key) {
@@ -18,8 +20,7 @@ template <int D>
 double number_density_for_packing_fraction(double phi, double sigma) {
   if (!(phi > 0.0 && phi < 1.0))
     throw std::invalid_argument(fmt::format("system.phi (packing fraction) must lie in (0, 1), got {}", phi));
-  const double unit = D == 3 ? std::numbers::pi / 6.0 : std::numbers::pi / 4.0;
-  return phi / (unit * std::pow(sigma, D));
+  return theory::closed_form::number_density(D, phi, sigma);
 }
 
 template <int D>

@@ -8,12 +8,13 @@
 #include <fmt/format.h>
 
 #include "md/common/random.hpp"
+#include "theory/closed_form/statics.hpp"
 
 namespace haff::md {
 
 template <int D>
 double packing_fraction(const Box<D>& box, std::size_t n, double sigma) {
-  const double unit = D == 3 ? std::numbers::pi / 6.0 : std::numbers::pi / 4.0;
+  const double unit = theory::closed_form::unit_particle_volume(D);
   return static_cast<double>(n) * unit * std::pow(sigma, D) / box.volume();
 }
 

@@ -7,6 +7,7 @@
 
 #include "md/thermostats/defaults.hpp"
 #include "tests/support/engine_test_support.hpp"
+#include "theory/closed_form/sonine.hpp"
 
 namespace haff::md {
 namespace {
@@ -98,7 +99,7 @@ SteadyState measure(std::size_t n_particles, int realisations, double tau_avg) {
 // A Gaussian (a2 = 0) fails the check. Eight realisations: fewer give unreliable error bars.
 TEST(WhiteNoiseSteadyState, TemperatureAndKurtosisMatchKineticTheory) {
   const SteadyState s = measure<WhiteNoise<3>>(1500, 8, 100.0);
-  const double a2_theory = defaults::a2_white_noise(3, 0.8);
+  const double a2_theory = theory::closed_form::a2_linear(3, 0.8, true);
   std::printf("T/Ts = %.5f +- %.5f; a2 = %.5f +- %.5f (van Noije-Ernst %.5f)\n", s.T.mean, s.T.se, s.a2.mean, s.a2.se,
               a2_theory);
   EXPECT_NEAR(s.T.mean, 1.0, 3.0 * s.T.se + 0.01);
