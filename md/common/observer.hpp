@@ -15,6 +15,7 @@
 // called only for observers whose wants_collisions() returns true; the engine also accumulates the
 // virial and the energy loss in View::counters() for free.
 
+#include <concepts>
 #include <cstdint>
 #include <limits>
 
@@ -48,5 +49,19 @@ class Observer {
   [[nodiscard]] virtual bool wants_collisions() const { return false; }
   virtual void on_collision(const CollisionEvent<D>&) {}
 };
+
+// What both solvers require of what they call at sample points: the protocol of Observer<D>.
+// Every observer derives from Observer<D>; the concept states the protocol once for the solvers'
+// and the contract tests' static checks.
+template <class O, int D>
+concept ObserverFor = requires(O& o, const O& co, const View<D>& view, const CollisionEvent<D>& event) {
+  { co.next_tau() } -> std::convertible_to<double>;
+  { co.next_time() } -> std::convertible_to<double>;
+  o.sample(view, Clock::tau);
+  { co.wants_collisions() } -> std::convertible_to<bool>;
+  o.on_collision(event);
+};
+
+static_assert(ObserverFor<Observer<2>, 2> && ObserverFor<Observer<3>, 3>);
 
 }  // namespace haff::md

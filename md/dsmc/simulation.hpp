@@ -57,6 +57,7 @@
 #include "md/dsmc/parameters.hpp"
 #include "md/dsmc/random_stream.hpp"
 #include "md/thermostats/none.hpp"
+#include "md/thermostats/thermostat.hpp"
 
 namespace haff::md::dsmc {
 
@@ -82,6 +83,9 @@ struct alignas(32) ParticleRecord {
 
 template <int D, class Kernel, class Thermostat = NoThermostat<D>>
 class Simulation {
+  static_assert(ThermostatFor<Thermostat, D>,
+                "Thermostat must model md::ThermostatFor (md/thermostats/thermostat.hpp)");
+
  public:
   static constexpr int dimension = D;
   using kernel_type = Kernel;

@@ -48,7 +48,9 @@
 #include "md/edmd/collapse.hpp"
 #include "md/edmd/particles.hpp"
 #include "md/edmd/predict.hpp"
+#include "md/rules/rule.hpp"
 #include "md/thermostats/none.hpp"
+#include "md/thermostats/thermostat.hpp"
 
 namespace haff::md {
 
@@ -92,6 +94,10 @@ struct OverlapReport {
 
 template <int D, class Rule, class Thermostat = NoThermostat<D>>
 class Engine {
+  static_assert(CollisionRule<Rule>, "Rule must model md::CollisionRule (md/rules/rule.hpp)");
+  static_assert(ThermostatFor<Thermostat, D>,
+                "Thermostat must model md::ThermostatFor (md/thermostats/thermostat.hpp)");
+
  public:
   using rule_type = Rule;
   using thermostat_type = Thermostat;
