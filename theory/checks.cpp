@@ -39,7 +39,9 @@ void require_density(int d, double n, double sigma) {
   require_positive("diameter sigma", sigma);
   const double phi = packing_fraction(d, n, sigma);
   const double phi_max = close_packing_fraction(d);
-  if (!(phi < phi_max))
+  // A density at close packing up to the round-off of phi's and phi_max's closed forms (which
+  // differ in the last bit for n = sqrt(2) in 3D, say) is close packing: no fluid either.
+  if (!(phi < phi_max * (1.0 - 1e-12)))
     throw std::invalid_argument(
         fmt::format("number density n = {} gives packing fraction phi = {:.4f}, at or above close packing {:.4f} "
                     "in d = {}: no fluid state exists there",
