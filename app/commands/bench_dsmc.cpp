@@ -13,6 +13,7 @@
 
 #include "app/commands/bench_dsmc.hpp"
 #include "app/commands/process_stats.hpp"
+#include "md/config/config.hpp"
 #include "md/dsmc/instances.hpp"
 #include "md/init/velocities.hpp"
 #include "theory/collision_frequency.hpp"
@@ -100,7 +101,7 @@ void register_bench_dsmc(CLI::App& bench) {
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o] {
     if (!(o->r > 0.0)) throw CLI::ValidationError("--r", "the restitution coefficient must lie in (0, 1]");
-    const bool hs = md::dsmc::parse_kernel(o->kernel, "--kernel") == md::dsmc::KernelKind::hard_sphere;
+    const bool hs = md::config::parse_name<md::DsmcKernel>(o->kernel, "--kernel") == md::DsmcKernel::hard_sphere;
     nlohmann::json j;
     if (o->d == 3)
       j = hs ? run_bench<3, md::dsmc::HardSphereKernel<3>>(*o) : run_bench<3, md::dsmc::MaxwellKernel<3>>(*o);

@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "md/config/config.hpp"
 #include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/thermostats/defaults.hpp"
@@ -158,7 +159,7 @@ nlohmann::json run_dt(const StudyOptions& o, double fraction) {
   WhiteNoiseParameters p;
   p.A = o.A;
   p.dt = fraction * tmf;
-  p.noise = parse_noise_distribution(o.noise, "--noise");
+  p.noise = md::config::parse_name<md::NoiseDistribution>(o.noise, "--noise");
   p.seed = o.seed;
   std::vector<double> T, a2;
   std::vector<std::vector<double>> transient, acf;

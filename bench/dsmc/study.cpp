@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "md/config/config.hpp"
 #include "md/dsmc/simulation.hpp"
 #include "md/init/velocities.hpp"
 #include "md/observers/schedule.hpp"
@@ -143,7 +144,7 @@ nlohmann::json wn_with(const Options& o) {
   const double H = (1.0 - o.r * o.r) / D * (1.0 + 3.0 * a2_vne / 16.0) * th::collision_frequency_unit_temperature(gas);
   WhiteNoiseParameters kicks;
   kicks.A = 12.0 * H / (1.0 - 1.0 / static_cast<double>(o.N));
-  kicks.noise = parse_noise_distribution(o.noise, "--noise");
+  kicks.noise = haff::md::config::parse_name<NoiseDistribution>(o.noise, "--noise");
   kicks.seed = static_cast<std::uint64_t>(o.seed);
   const th::SteadyState ss =
       th::steady_state(gas, o.r, th::WhiteNoiseHeating{kicks.A, 1.0 / 12.0, static_cast<long long>(o.N)});

@@ -19,12 +19,11 @@
 #include <cstdint>
 #include <limits>
 
+#include "md/common/enumerations.hpp"
 #include "md/common/vec.hpp"
 #include "md/common/view.hpp"
 
 namespace haff::md {
-
-enum class Clock { tau, time };
 
 template <int D>
 struct CollisionEvent {

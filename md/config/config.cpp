@@ -97,7 +97,7 @@ const char* name(GridSpacing v) {
   return "?";
 }
 const char* name(Clock v) {
-  return v == Clock::tau ? "tau" : "t";
+  return v == Clock::tau ? "tau" : "t";  // Clock::time is "t" in a configuration
 }
 const char* name(Solver v) {
   return v == Solver::edmd ? "edmd" : "dsmc";

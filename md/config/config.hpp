@@ -14,20 +14,22 @@
 #include <string_view>
 #include <vector>
 
+#include "md/common/enumerations.hpp"
+
 namespace haff::md::config {
 
-enum class VelocityDistribution { gaussian, uniform };
-enum class Placement { random, lattice };
+// The enumerations shared with the solvers (md/common/enumerations.hpp); their names are below.
+using md::Clock;  // the clock of sampling points: tau = 2 (collisions) / N, or time ("t")
+using md::DsmcKernel;
+using md::NoiseDistribution;
+using md::Placement;
+using md::VelocityDistribution;
 enum class CollisionRule { constant, tc };
 enum class ThermostatKind { none, white_noise, white_noise_poisson };
-enum class NoiseDistribution { uniform, gaussian };
 enum class GridSpacing { none, linear, log, list };
-// The clock in which sampling points are given: tau = 2 (collisions) / N, or physical time t.
-enum class Clock { tau, t };
 // The solver: event-driven molecular dynamics, or DSMC of the homogeneous Boltzmann-Enskog
-// equation (md/dsmc/), and the DSMC collision kernel.
+// equation (md/dsmc/).
 enum class Solver { edmd, dsmc };
-enum class DsmcKernel { hard_sphere, maxwell };
 
 struct SystemConfig {
   int d = 3;
@@ -202,7 +204,7 @@ struct EnumNames<GridSpacing> {
 };
 template <>
 struct EnumNames<Clock> {
-  static constexpr std::array values{Clock::tau, Clock::t};
+  static constexpr std::array values{Clock::tau, Clock::time};
 };
 template <>
 struct EnumNames<Solver> {

@@ -28,24 +28,13 @@
 #include <string>
 #include <string_view>
 
+#include "md/common/enumerations.hpp"
 #include "md/common/vec.hpp"
 #include "md/dsmc/random_stream.hpp"
 
 namespace haff::md::dsmc {
 
-enum class KernelKind { hard_sphere, maxwell };
-
-[[nodiscard]] inline const char* name(KernelKind k) {
-  return k == KernelKind::hard_sphere ? "hard-sphere" : "maxwell";
-}
-
-// Parses "hard-sphere" or "maxwell"; throws std::invalid_argument naming `key` otherwise.
-inline KernelKind parse_kernel(std::string_view value, std::string_view key = "dsmc.kernel") {
-  if (value == "hard-sphere") return KernelKind::hard_sphere;
-  if (value == "maxwell") return KernelKind::maxwell;
-  throw std::invalid_argument(std::string(key) + " = \"" + std::string(value) +
-                              "\" is not a DSMC kernel: use \"hard-sphere\" or \"maxwell\"");
-}
+using KernelKind = md::DsmcKernel;
 
 // Total cross-section pi^((d-1)/2)/Gamma((d+1)/2) sigma^(d-1): pi sigma^2 (3D), 2 sigma (2D).
 template <int D>

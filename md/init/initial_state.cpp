@@ -10,12 +10,6 @@
 
 namespace haff::md {
 
-Placement parse_placement(std::string_view value, std::string_view key) {
-  if (value == "random") return Placement::random;
-  if (value == "lattice") return Placement::lattice;
-  throw std::invalid_argument(fmt::format("{} must be \"random\" or \"lattice\", got \"{}\"", key, value));
-}
-
 template <int D>
 double number_density_for_packing_fraction(double phi, double sigma) {
   if (!(phi > 0.0 && phi < 1.0))

@@ -7,16 +7,12 @@
 #include <string_view>
 
 #include "md/common/box.hpp"
+#include "md/common/enumerations.hpp"
 #include "md/common/initial_state.hpp"
 #include "md/init/placement.hpp"
 #include "md/init/velocities.hpp"
 
 namespace haff::md {
-
-enum class Placement { random, lattice };
-
-// Parses "random" or "lattice"; throws std::invalid_argument naming `key` otherwise.
-Placement parse_placement(std::string_view value, std::string_view key = "initial.placement");
 
 // Number density of packing fraction phi: phi / (v_d sigma^d), v_3 = pi/6, v_2 = pi/4.
 template <int D>

@@ -11,12 +11,6 @@
 
 namespace haff::md {
 
-VelocityDistribution parse_velocity_distribution(std::string_view value, std::string_view key) {
-  if (value == "gaussian") return VelocityDistribution::gaussian;
-  if (value == "uniform") return VelocityDistribution::uniform;
-  throw std::invalid_argument(fmt::format("{} must be \"gaussian\" or \"uniform\", got \"{}\"", key, value));
-}
-
 template <int D>
 std::vector<Vec<D>> draw_velocities(std::size_t n, VelocityDistribution dist, double T0, double mass,
                                     std::uint64_t seed, std::uint64_t realisation) {

@@ -6,14 +6,10 @@
 #include <string_view>
 #include <vector>
 
+#include "md/common/enumerations.hpp"
 #include "md/common/vec.hpp"
 
 namespace haff::md {
-
-enum class VelocityDistribution { gaussian, uniform };
-
-// Parses "gaussian" or "uniform"; throws std::invalid_argument naming `key` otherwise.
-VelocityDistribution parse_velocity_distribution(std::string_view value, std::string_view key = "initial.velocities");
 
 // Components drawn i.i.d. from the distribution, the mean subtracted, scaled so that
 // T = m <v^2> / d = T0, and then put on a grid of spacing 2^-40 sqrt(T0/m) with integer

@@ -226,7 +226,7 @@ namespace {
 Clock clock_of(const h5::Group& g) {
   const std::string c = g.string_attribute("clock");
   if (c == "tau") return Clock::tau;
-  if (c == "t") return Clock::t;
+  if (c == "t") return Clock::time;
   throw Error(fmt::format("{} has clock \"{}\", not tau or t", g.describe(), c));
 }
 

@@ -37,7 +37,7 @@ void add_one_time(RunPlan& plan, const ObservableEntry& entry, config::Clock clo
   RecorderPlan r;
   r.entry = &entry;
   r.setup.options = recorder_options(plan.config);
-  r.setup.clock = engine_clock(clock);
+  r.setup.clock = clock;
   r.setup.points = grid;
   r.first = plan.layout.observables.size();
   for (const auto& spec : entry.series(r.setup.options)) {
@@ -66,7 +66,8 @@ RunPlan make_plan(const config::RunConfig& config) {
   const auto tau_grid = s.tau.expand();
   const auto t_grid = s.t.expand();
   for (const auto& name : s.observables) add_one_time(plan, find_observable(name), config::Clock::tau, tau_grid, "");
-  for (const auto& name : s.observables) add_one_time(plan, find_observable(name), config::Clock::t, t_grid, "t_grid/");
+  for (const auto& name : s.observables)
+    add_one_time(plan, find_observable(name), config::Clock::time, t_grid, "t_grid/");
   if (!s.histogram.tau.empty())
     add_one_time(plan, find_observable("velocity_histogram"), config::Clock::tau, s.histogram.tau, "");
   const auto lags = s.lag.expand();
@@ -76,7 +77,7 @@ RunPlan make_plan(const config::RunConfig& config) {
       RecorderPlan r;
       r.entry = &entry;
       r.setup.options = recorder_options(config);
-      r.setup.clock = engine_clock(s.clock);
+      r.setup.clock = s.clock;
       r.setup.waiting = s.tau_w;
       r.setup.lags = lags;
       r.dynamics = true;

@@ -35,11 +35,6 @@ struct RunPlan {
 // left out.
 RunPlan make_plan(const config::RunConfig& config);
 
-// The engine's clock for a configuration clock.
-[[nodiscard]] inline Clock engine_clock(config::Clock c) {
-  return c == config::Clock::tau ? Clock::tau : Clock::time;
-}
-
 // What the recorders take from the configuration (sampling.histogram).
 RecorderOptions recorder_options(const config::RunConfig& config);
 

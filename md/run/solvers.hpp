@@ -52,8 +52,7 @@ inline WhiteNoiseParameters kick_parameters(const config::RunConfig& c, std::int
   WhiteNoiseParameters p;
   p.A = c.thermostat.A;
   p.dt = *c.thermostat.dt;
-  p.noise = c.thermostat.noise == config::NoiseDistribution::gaussian ? NoiseDistribution::gaussian
-                                                                      : NoiseDistribution::uniform;
+  p.noise = c.thermostat.noise;
   p.seed = static_cast<std::uint64_t>(c.system.seed);
   p.realisation = static_cast<std::uint32_t>(realisation);
   return p;
@@ -66,11 +65,6 @@ template <int D>
 WhiteNoisePoisson<D> make_thermostat(ThermostatTag<WhiteNoisePoisson<D>>, const config::RunConfig& c,
                                      std::int64_t realisation) {
   return WhiteNoisePoisson<D>(kick_parameters(c, realisation));
-}
-
-inline md::VelocityDistribution velocities_of(config::VelocityDistribution v) {
-  return v == config::VelocityDistribution::uniform ? md::VelocityDistribution::uniform
-                                                    : md::VelocityDistribution::gaussian;
 }
 
 // DSMC parameters of realisation `realisation` from a resolved configuration (md/config/validate.cpp
@@ -108,9 +102,8 @@ struct SolverOps<Engine<D, Rule, Thermostat>> {
     Box<D> box;
     const auto edges = c.system.box_edges();
     for (int k = 0; k < D; ++k) box.edge[k] = edges[static_cast<std::size_t>(k)];
-    const auto placement = c.initial.placement == config::Placement::lattice ? Placement::lattice : Placement::random;
     const auto init = make_initial_state<D>(box, static_cast<std::size_t>(c.system.N), c.system.sigma, c.system.mass,
-                                            placement, velocities_of(c.initial.velocity), c.initial.T0,
+                                            c.initial.placement, c.initial.velocity, c.initial.T0,
                                             static_cast<std::uint64_t>(c.system.seed), static_cast<std::uint64_t>(r));
     return std::make_unique<Sim>(init, make_rule(RuleTag<Rule>{}, c, 1.0),
                                  make_thermostat(ThermostatTag<Thermostat>{}, c, r));
@@ -130,8 +123,8 @@ struct SolverOps<dsmc::Simulation<D, Kernel, Thermostat>> {
 
   static std::unique_ptr<Sim> build(const config::RunConfig& c, std::int64_t r) {
     const auto v =
-        draw_velocities<D>(static_cast<std::size_t>(c.system.N), velocities_of(c.initial.velocity), c.initial.T0,
-                           c.system.mass, static_cast<std::uint64_t>(c.system.seed), static_cast<std::uint64_t>(r));
+        draw_velocities<D>(static_cast<std::size_t>(c.system.N), c.initial.velocity, c.initial.T0, c.system.mass,
+                           static_cast<std::uint64_t>(c.system.seed), static_cast<std::uint64_t>(r));
     return std::make_unique<Sim>(v, dsmc_parameters(c, r), make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {

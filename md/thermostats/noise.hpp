@@ -12,19 +12,11 @@
 #include <string>
 #include <string_view>
 
+#include "md/common/enumerations.hpp"
 #include "md/common/random.hpp"
 #include "md/common/vec.hpp"
 
 namespace haff::md {
-
-enum class NoiseDistribution { uniform, gaussian };
-
-inline NoiseDistribution parse_noise_distribution(std::string_view value, std::string_view key = "thermostat.noise") {
-  if (value == "uniform") return NoiseDistribution::uniform;
-  if (value == "gaussian") return NoiseDistribution::gaussian;
-  throw std::invalid_argument(std::string(key) + " must be \"uniform\" or \"gaussian\", got \"" + std::string(value) +
-                              "\"");
-}
 
 // xi for one kick, variance 1/12 per component.
 template <int D>

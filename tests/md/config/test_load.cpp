@@ -130,7 +130,7 @@ path = "x.ckpt"
   EXPECT_EQ(c.thermostat.noise, NoiseDistribution::gaussian);
   EXPECT_EQ(c.thermostat.dt, 0.25);
   EXPECT_EQ(c.sampling.observables, (std::vector<std::string>{"temperature", "pressure"}));
-  EXPECT_EQ(c.sampling.clock, Clock::t);
+  EXPECT_EQ(c.sampling.clock, Clock::time);
   EXPECT_EQ(c.sampling.t.stop, 20.0);  // resolved from production.t_max
   EXPECT_EQ(c.sampling.t.expand(), (std::vector<double>{0.0, 5.0, 10.0, 15.0, 20.0}));
   EXPECT_EQ(c.sampling.tau.expand(), (std::vector<double>{0.5, 1.5}));

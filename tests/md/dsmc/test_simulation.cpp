@@ -425,7 +425,6 @@ TEST(Simulation, BadInputNamesTheKey) {
   p.chi = -1;
   EXPECT_NE(error_of([&] { Simulation<2, HardSphereKernel<2>>(maxwellian<2>(10), p); }).find("dsmc.chi"),
             std::string::npos);
-  EXPECT_NE(error_of([] { (void)parse_kernel("soft"); }).find("dsmc.kernel"), std::string::npos);
 }
 
 }  // namespace

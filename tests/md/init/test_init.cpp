@@ -83,7 +83,6 @@ TEST(DrawVelocities, ZeroMomentumExactlyAndTemperatureT0) {
     // Grid rounding changes each component by < 2^-41 sqrt(T0): T is T0 to ~1e-12.
     EXPECT_NEAR(m2 / (3.0 * 10001), 2.5, 2.5e-11);
   }
-  EXPECT_THROW(parse_velocity_distribution("maxwell"), std::invalid_argument);
 }
 
 TEST(DrawVelocities, DependsOnSeedAndRealisationOnly) {

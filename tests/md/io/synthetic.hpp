@@ -85,7 +85,7 @@ inline EnsembleResults make_results(const config::RunConfig& c, std::int64_t fir
   }
   if (const auto t = c.sampling.t.expand(); !t.empty())
     for (const auto& name : c.sampling.observables)
-      results.observables.push_back(one_time("t_grid/" + name, config::Clock::t, t, shape_of(name)));
+      results.observables.push_back(one_time("t_grid/" + name, config::Clock::time, t, shape_of(name)));
   const auto& h = c.sampling.histogram;
   if (!h.tau.empty())
     for (const auto& kind : h.kinds) {

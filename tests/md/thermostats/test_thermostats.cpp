@@ -135,7 +135,6 @@ TEST(WhiteNoise, RejectsBadParameters) {
   p.dt = 1.0;
   p.A = -1.0;
   EXPECT_THROW(WhiteNoise<3>{p}, std::invalid_argument);
-  EXPECT_THROW(parse_noise_distribution("pink"), std::invalid_argument);
 }
 
 }  // namespace
