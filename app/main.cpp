@@ -22,10 +22,32 @@ int main(int argc, char** argv) {
   haff::app::register_bench(app);
   haff::app::register_merge(app);
 
+  // A first word that is neither an option nor a subcommand is a misspelt subcommand; CLI11 would
+  // only say that a subcommand is required.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string names;
+    bool known = false;
+    const CLI::App& registered = app;
+    for (const CLI::App* sub : registered.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->check_name(word);
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "haff: error: unknown subcommand \"" << word << "\"; the subcommands are " << names
+                << " (haff --help)\n";
+      return 1;
+    }
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit with 0, a subcommand's own status (CLI::RuntimeError) is kept, and
+    // every command-line error (CLI11's codes 100 to 127) exits with 1 like any other error.
+    const int status = app.exit(e);
+    if (status == 0 || e.get_name() == "RuntimeError") return status;
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "haff: error: " << e.what() << '\n';
     return 1;

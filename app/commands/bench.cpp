@@ -22,6 +22,7 @@
 #include "app/commands/bench_thermostat.hpp"
 #include "app/commands/commands.hpp"
 #include "app/commands/process_stats.hpp"
+#include "md/config/validate.hpp"
 #include "md/engine_instances.hpp"
 #include "md/init/initial_state.hpp"
 
@@ -52,7 +53,8 @@ nlohmann::json bench_engine(const EngineBenchOptions& o) {
   const double n = o.n > 0.0 ? o.n : number_density_for_packing_fraction<D>(o.phi, 1.0);
   const auto box = cubic_box_for_density<D>(o.N, n);
   const double phi = packing_fraction<D>(box, o.N, 1.0);
-  const Placement placement = phi <= max_random_packing_fraction<D> ? Placement::random : Placement::lattice;
+  const Placement placement =
+      !md::config::beyond_random_placement_limit(D, phi) ? Placement::random : Placement::lattice;
   EngineOptions opt;
   opt.cell_edge = o.cell_edge;
   if (o.reorder >= 0.0) opt.reorder_events_per_particle = o.reorder;

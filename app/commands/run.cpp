@@ -14,6 +14,7 @@
 #include "md/config/load.hpp"
 #include "md/config/serialise.hpp"
 #include "md/observers/registry.hpp"
+#include "md/run/memory_estimate.hpp"
 
 namespace haff::app {
 
@@ -24,6 +25,7 @@ struct RunCli {
   std::vector<std::string> sets;
   std::string realisations;
   std::string output;
+  bool output_given = false;  // -o '' is an error, not the configuration's path
   bool check = false;
   bool json = false;
   bool force = false;
@@ -72,7 +74,7 @@ int run_command(const RunCli& cli, const std::vector<std::string>& command_line)
   options.progress_interval_s = cli.progress_interval;
   if (!cli.resume.empty()) {
     // The checkpoint holds the resolved configuration; anything that would change it is refused.
-    if (!cli.config.empty() || !cli.sets.empty() || !cli.realisations.empty() || !cli.output.empty() || cli.check) {
+    if (!cli.config.empty() || !cli.sets.empty() || !cli.realisations.empty() || cli.output_given || cli.check) {
       std::cerr << "haff run: --resume continues the run stored in the checkpoint with its own configuration; "
                    "give it without CONFIG, --set, --realisations, --output or --check\n";
       return 1;
@@ -82,6 +84,10 @@ int run_command(const RunCli& cli, const std::vector<std::string>& command_line)
   }
   if (cli.config.empty()) {
     std::cerr << "haff run: give a configuration file (examples in data/configs/), or --resume CHECKPOINT\n";
+    return 1;
+  }
+  if (cli.output_given && cli.output.empty()) {
+    std::cerr << "haff run: -o/--output is empty: give the name of the output file\n";
     return 1;
   }
   std::vector<std::string> overrides = cli.sets;
@@ -101,6 +107,14 @@ int run_command(const RunCli& cli, const std::vector<std::string>& command_line)
   for (const auto& w : loaded.warnings) std::cerr << "haff run: warning: " << w << '\n';
   if (cli.check) {
     std::cout << (cli.json ? md::config::to_json(loaded.config) + "\n" : md::config::to_toml(loaded.config));
+    // The memory estimate goes to stderr, so that stdout stays the configuration.
+    const auto memory = md::run::estimate_memory(loaded.config, loaded.config.ensemble.realisations);
+    const auto available = md::run::available_memory_bytes();
+    std::cerr << "haff run: memory estimate: " << memory.text()
+              << (available ? "; available on this machine: " + md::run::byte_text(*available) : std::string()) << '\n';
+    if (available && memory.bytes > *available)
+      std::cerr << "haff run: warning: the run does not fit in this machine's available memory; `haff run` would "
+                   "refuse to start it here\n";
     return 0;
   }
   return run_simulation(loaded.config, options);
@@ -120,7 +134,7 @@ void register_run(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--realisations", cli->realisations,
                   "Run realisations a to b-1 only (a:b), e.g. one job of a job array; see `haff merge`");
-  cmd->add_option("-o,--output", cli->output, "Output file (sets output.path)");
+  auto* output_option = cmd->add_option("-o,--output", cli->output, "Output file (sets output.path)");
   cmd->add_flag("--check", cli->check, "Only validate; print the resolved configuration (TOML, or JSON with --json)");
   cmd->add_flag("--json", cli->json, "JSON output (the configuration with --check, a summary line otherwise)");
   cmd->add_flag("--force", cli->force, "Replace an existing output file (and a checkpoint left by an earlier run)");
@@ -132,12 +146,13 @@ void register_run(CLI::App& app) {
                 "Print the reference of every configuration key (the generated part of docs/config.md)");
   cmd->add_flag("--observable-reference", cli->observable_reference,
                 "Print the table of observables (the generated part of docs/output.md)");
-  cmd->callback([cli] {
+  cmd->callback([cli, output_option] {
+    cli->output_given = output_option->count() > 0;
     // The invocation as far as it matters for the result, for the provenance record.
     std::vector<std::string> line{"haff", "run", cli->config};
     for (const auto& s : cli->sets) line.insert(line.end(), {"--set", s});
     if (!cli->realisations.empty()) line.insert(line.end(), {"--realisations", cli->realisations});
-    if (!cli->output.empty()) line.insert(line.end(), {"--output", cli->output});
+    if (cli->output_given) line.insert(line.end(), {"--output", cli->output});
     if (!cli->resume.empty()) line.insert(line.end(), {"--resume", cli->resume});
     const int status = run_command(*cli, line);
     if (status != 0) throw CLI::RuntimeError(status);

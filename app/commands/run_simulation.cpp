@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -16,11 +17,14 @@
 #include "app/commands/run_ranks.hpp"
 #include "haff/git_commit.hpp"
 #include "haff/version.hpp"
+#include "md/io/atomic_file.hpp"
+#include "md/io/file_guard.hpp"
 #include "md/io/h5.hpp"
 #include "md/io/provenance.hpp"
 #include "md/run/checkpoint.hpp"
 #include "md/run/engine_types.hpp"
 #include "md/run/ensemble.hpp"
+#include "md/run/memory_estimate.hpp"
 #include "md/run/output.hpp"
 #include "md/stats/parallel.hpp"
 
@@ -103,6 +107,35 @@ std::string progress_line(const md::config::RunConfig& c, const md::run::Ensembl
                      p.checkpoint_written ? "  (checkpoint written)" : "");
 }
 
+// The output could not be written (a full disk, a lost file system): the finished realisations
+// go to the checkpoint, so that `--resume` writes the output without simulating again. If that
+// fails too, the previous checkpoint (if any) is still in place: it is replaced only by a complete one.
+void keep_finished_work(const md::config::RunConfig& config, const md::run::EnsembleRun& run,
+                        const md::run::RunOptions& ro, const std::vector<std::int64_t>& assigned,
+                        const std::filesystem::path& checkpoint_file) {
+  try {
+    md::run::write_checkpoint(checkpoint_file, md::run::checkpoint_of(config, run, ro, assigned));
+    std::cerr << fmt::format(
+        "haff run: the finished realisations are kept in the checkpoint {}; once the output can be written, "
+        "continue with: haff run --resume {}\n",
+        checkpoint_file.string(), checkpoint_file.string());
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    const bool previous = std::filesystem::exists(checkpoint_file, ec);
+    std::cerr << "haff run: the checkpoint could not be written either: " << e.what()
+              << (previous ? fmt::format("; the previous checkpoint {} is kept: free space and continue with: haff run "
+                                         "--resume {}\n",
+                                         checkpoint_file.string(), checkpoint_file.string())
+                           : std::string("\n"));
+  }
+}
+
+// A signal before the ensemble started: nothing was simulated, nothing is written.
+int interrupted_before_start(bool root) {
+  if (root) std::cerr << "haff run: interrupted during set-up, before any realisation ran; nothing was written\n";
+  return 128 + (interrupting_signal != 0 ? static_cast<int>(interrupting_signal) : SIGINT);
+}
+
 std::string joined(const std::vector<std::string>& words) {
   std::string out;
   for (const auto& w : words) out += (out.empty() ? "" : " ") + w;
@@ -112,6 +145,9 @@ std::string joined(const std::vector<std::string>& words) {
 }  // namespace
 
 int run_simulation(const std::optional<md::config::RunConfig>& given, const SimulationOptions& o) {
+  // SIGINT and SIGTERM are caught from the start: a signal during set-up ends the run there.
+  std::optional<InterruptHandlers> handlers;
+  handlers.emplace();
   if (Ranks::launched_as_rank() && !Ranks::built_with_mpi()) {
     const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
     if (size != nullptr && std::string(size) != "1") {
@@ -155,13 +191,41 @@ int run_simulation(const std::optional<md::config::RunConfig>& given, const Simu
   } catch (const std::exception& e) {
     return fail(e.what(), 1);
   }
+  // Before any allocation that grows with the configuration: does it fit in memory?
+  const std::int64_t share =
+      o.resume ? static_cast<std::int64_t>(checkpoint.assigned.size())
+               : (config.ensemble.realisations + ranks.size() - 1) / std::max<std::int64_t>(ranks.size(), 1);
+  const auto memory = md::run::estimate_memory(config, share);
+  if (const auto available = md::run::available_memory_bytes(); available && memory.bytes > *available)
+    return fail(fmt::format("the run needs {} of memory, more than the {} available on this machine (MemAvailable "
+                            "in /proc/meminfo); lower the keys named, or run fewer realisations at once",
+                            memory.text(), md::run::byte_text(*available)),
+                1);
+  if (interrupt_requested) return interrupted_before_start(root);
+
   const bool force = o.force || (o.resume && checkpoint.force);
+  const std::filesystem::path checkpoint_base = *config.checkpoint.path;
+  const auto checkpoint_file = md::run::checkpoint_path_for_rank(checkpoint_base, ranks.rank(), ranks.size());
+  // The files this run writes: writable, and not written by another run at the same time. The lock
+  // is held to the end; stray temporaries of killed runs of these paths are removed under it.
+  std::optional<md::io::FileLock> output_lock, checkpoint_lock;
+  try {
+    if (root) {
+      md::io::check_file_path(config.output.path, "output.path");
+      output_lock.emplace(config.output.path, "output.path");
+      md::io::remove_stray_partials(config.output.path);
+    }
+    md::io::check_file_path(checkpoint_file, "checkpoint.path");
+    checkpoint_lock.emplace(checkpoint_file, "checkpoint.path");
+    md::io::remove_stray_partials(checkpoint_file);
+  } catch (const std::exception& e) {
+    std::cerr << "haff run: " << e.what() << '\n';
+    return 1;
+  }
   if (std::filesystem::exists(config.output.path) && !force)
     return fail(fmt::format("output.path {} exists: pass --force to replace it, or choose another file with -o",
                             config.output.path),
                 1);
-  const std::filesystem::path checkpoint_base = *config.checkpoint.path;
-  const auto checkpoint_file = md::run::checkpoint_path_for_rank(checkpoint_base, ranks.rank(), ranks.size());
   if (!o.resume && std::filesystem::exists(checkpoint_file) && !force)
     return fail(fmt::format("checkpoint.path {} exists, left by an interrupted run: continue it with `haff run "
                             "--resume {}`, or pass --force to start afresh (it is then replaced)",
@@ -186,17 +250,17 @@ int run_simulation(const std::optional<md::config::RunConfig>& given, const Simu
   if (!o.quiet && root)
     ro.progress = [&config](const md::run::EnsembleProgress& p) { std::cerr << progress_line(config, p) << '\n'; };
 
+  if (interrupt_requested) return interrupted_before_start(root);
   md::run::EnsembleRun run;
-  {
-    InterruptHandlers handlers;
-    try {
-      run = md::run::run_ensemble(config, ro);
-    } catch (const std::exception& e) {
-      std::cerr << "haff run: " << (ranks.size() > 1 ? fmt::format("rank {}: ", ranks.rank()) : "") << e.what() << '\n';
-      if (ranks.size() > 1) ranks.abort(1);
-      return 1;
-    }
+  try {
+    run = md::run::run_ensemble(config, ro);
+  } catch (const std::exception& e) {
+    std::cerr << "haff run: " << (ranks.size() > 1 ? fmt::format("rank {}: ", ranks.rank()) : "") << e.what() << '\n';
+    if (ranks.size() > 1) ranks.abort(1);
+    return 1;
   }
+  // Writing the output is short; a signal now has its default effect again.
+  handlers.reset();
 
   if (ranks.any(run.interrupted)) {
     // Every rank leaves a checkpoint, also one that had finished its share.
@@ -218,6 +282,7 @@ int run_simulation(const std::optional<md::config::RunConfig>& given, const Simu
   std::filesystem::path written;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   int status = 0;
+  bool kept_aside = false;
   if (root) {
     try {
       auto provenance = md::io::Provenance::now(joined(o.command_line));
@@ -228,10 +293,20 @@ int run_simulation(const std::optional<md::config::RunConfig>& given, const Simu
       provenance.notes.emplace("realisation_wall_s_sum", fmt::format("{:.6g}", busy));
       if (o.resume) provenance.notes.emplace("resumed_from", o.resume->string());
       written = md::run::write_output(config, run, std::move(provenance), force, wall);
+    } catch (const md::io::OutputKeptAside& e) {
+      // The result is complete and safe under its kept name: the checkpoint is not needed.
+      std::cerr << "haff run: " << e.what() << '\n';
+      status = 1;
+      kept_aside = true;
     } catch (const std::exception& e) {
       std::cerr << "haff run: writing the output failed: " << e.what() << '\n';
       status = 1;
+      if (ranks.size() == 1) keep_finished_work(config, run, ro, assigned, checkpoint_file);
     }
+  }
+  if (kept_aside) {
+    std::error_code ignored;
+    std::filesystem::remove(checkpoint_file, ignored);
   }
   if (ranks.any(status != 0)) return 1;
   // The result is safe: the checkpoint has served its purpose.

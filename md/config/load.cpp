@@ -428,6 +428,10 @@ Loaded load_string(std::string_view text, std::string_view source_name, const st
 }
 
 Loaded load_file(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw ConfigError(
+        {fmt::format("cannot read the configuration file {}: not a file (it is a directory)", file.string())});
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ConfigError({fmt::format("cannot read the configuration file {}", file.string())});
   std::ostringstream text;

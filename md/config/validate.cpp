@@ -17,7 +17,16 @@ double close_packing_fraction(int d) {
   return d == 3 ? std::numbers::pi / std::sqrt(18.0) : std::numbers::pi / std::sqrt(12.0);
 }
 double random_placement_limit(int d) {
-  return d == 3 ? 0.3828 : 0.5470;
+  return d == 3 ? 0.30 : 0.45;
+}
+double packing_fraction_in_box(int d, double particles, double sigma, std::span<const double> edges) {
+  const double unit = d == 3 ? std::numbers::pi / 6.0 : std::numbers::pi / 4.0;
+  double volume = 1.0;
+  for (double e : edges) volume *= e;
+  return particles * unit * std::pow(sigma, d) / volume;
+}
+bool beyond_random_placement_limit(int d, double packing_fraction) {
+  return !(packing_fraction <= random_placement_limit(d));
 }
 
 std::vector<std::string> ignored_keys(const RunConfig& config, const std::set<std::string>& given) {
@@ -172,17 +181,17 @@ class Checks {
                         format_real(edges[i]), s.N, format_real(*s.n), format_real(2.0 * s.sigma)));
       return;
     }
-    const double phi = s.packing_fraction();
+    const double phi = packing_fraction_in_box(s.d, static_cast<double>(s.N), s.sigma, edges);
     const std::string source = s.box ? "system.N, system.box and system.sigma"
                                      : fmt::format("system.n = {} and system.sigma", format_real(*s.n));
     if (phi >= close_packing_fraction(s.d)) {
       error(fmt::format("{} give packing fraction {:.4g}, above close packing {:.4f} in d = {}", source, phi,
                         close_packing_fraction(s.d), s.d));
     } else if (s.solver == Solver::edmd && c_.initial.placement == Placement::random &&
-               phi >= random_placement_limit(s.d) && clean({"initial.placement"})) {
+               beyond_random_placement_limit(s.d, phi) && clean({"initial.placement"})) {
       error(
-          fmt::format("{} give packing fraction {:.4g}, beyond {:.4f}, where random sequential placement "
-                      "saturates in d = {}: set initial.placement = \"lattice\"",
+          fmt::format("{} give packing fraction {}, beyond {}, the most random sequential placement reaches "
+                      "in reasonable time in d = {}: set initial.placement = \"lattice\"",
                       source, phi, random_placement_limit(s.d), s.d));
     }
   }

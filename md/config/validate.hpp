@@ -2,6 +2,7 @@
 // Steps of loading after each key has been read on its own (internal to md/config).
 
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,8 +23,13 @@ std::vector<std::string> check(const RunConfig& config, const std::set<std::stri
 // Upper packing fractions. Close packing: pi/sqrt(18) (3D, FCC/HCP), pi/sqrt(12) (2D, hexagonal).
 // Random sequential addition saturates at 0.3841 in 3D (Torquato, Uche and Stillinger, Phys. Rev. E
 // 74, 061308 (2006)) and 0.5472 in 2D (Hinrichsen, Feder and Jossang, J. Stat. Phys. 44, 793
-// (1986)): uniform random non-overlapping placement cannot reach beyond them.
+// (1986)) and slows sharply well before: random placement is accepted up to 0.30 (3D) and 0.45
+// (2D). The configuration check and the placement itself both use beyond_random_placement_limit,
+// so a configuration that passes `--check` is never refused by the placement.
 double close_packing_fraction(int d);
 double random_placement_limit(int d);
+// N v_d sigma^d / V for the box edges, the one expression used by the check and the placement.
+double packing_fraction_in_box(int d, double particles, double sigma, std::span<const double> edges);
+bool beyond_random_placement_limit(int d, double packing_fraction);
 
 }  // namespace haff::md::config

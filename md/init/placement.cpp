@@ -7,25 +7,25 @@
 
 #include <fmt/format.h>
 
+#include "md/config/validate.hpp"
 #include "md/random.hpp"
 
 namespace haff::md {
 
 template <int D>
 double packing_fraction(const Box<D>& box, std::size_t n, double sigma) {
-  const double unit = D == 3 ? std::numbers::pi / 6.0 : std::numbers::pi / 4.0;
-  return static_cast<double>(n) * unit * std::pow(sigma, D) / box.volume();
+  return config::packing_fraction_in_box(D, static_cast<double>(n), sigma, box.edge);
 }
 
 template <int D>
 std::vector<Vec<D>> random_placement(const Box<D>& box, std::size_t n, double sigma, std::uint64_t seed,
                                      std::uint64_t realisation) {
   const double phi = packing_fraction(box, n, sigma);
-  if (phi > max_random_packing_fraction<D>)
+  if (config::beyond_random_placement_limit(D, phi))
     throw std::invalid_argument(
-        fmt::format("initial.placement = \"random\" cannot reach packing fraction {:.4f} (at most {} in d = {}); use "
+        fmt::format("initial.placement = \"random\" cannot reach packing fraction {} (at most {} in d = {}); use "
                     "initial.placement = \"lattice\"",
-                    phi, max_random_packing_fraction<D>, D));
+                    phi, config::random_placement_limit(D), D));
   // Grid of cells with edge >= sigma: an overlap can only involve the 3^D cells around a point.
   // The edge is also at least the mean spacing (V/n)^(1/D), so the grid never has more cells than
   // particles (tiny spheres in a big box would otherwise ask for a grid that cannot be allocated).

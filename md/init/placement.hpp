@@ -16,16 +16,9 @@ namespace haff::md {
 template <int D>
 double packing_fraction(const Box<D>& box, std::size_t n, double sigma);
 
-// Largest packing fraction accepted for random placement. Random sequential addition jams at
-// 0.3841 in 3D [Torquato, Uche & Stillinger, PRE 74, 061308 (2006)] and 0.5470 in 2D [Hinrichsen,
-// Feder & Jossang, J. Stat. Phys. 44, 793 (1986)] and slows sharply well before; above these
-// limits use lattice placement.
-template <int D>
-constexpr double max_random_packing_fraction = D == 3 ? 0.30 : 0.45;
-
 // Uniform random positions with no two closer than sigma, drawn one after the other and rejected
 // on overlap (checked over a cell grid, so O(N)). Throws std::invalid_argument when the packing
-// fraction exceeds max_random_packing_fraction or placement stalls.
+// fraction is beyond config::random_placement_limit (md/config/validate.hpp) or placement stalls.
 template <int D>
 std::vector<Vec<D>> random_placement(const Box<D>& box, std::size_t n, double sigma, std::uint64_t seed,
                                      std::uint64_t realisation);

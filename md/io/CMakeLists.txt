@@ -3,6 +3,7 @@
 target_sources(haff_md PRIVATE
   h5.cpp
   atomic_file.cpp
+  file_guard.cpp
   checkpoint.cpp
   results.cpp
   provenance.cpp

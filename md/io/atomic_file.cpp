@@ -24,6 +24,18 @@ void sync_path(const std::filesystem::path& path, bool directory) {
   ::close(fd);
 }
 
+// A visible name next to the destination for a result that could not take its place:
+// "<stem>.kept-<pid><extension>", which no later run removes as a stray temporary.
+std::filesystem::path kept_name(const std::filesystem::path& destination) {
+  const auto dir = destination.parent_path();
+  const std::string stem = destination.stem().string(), extension = destination.extension().string();
+  for (unsigned n = 0;; ++n) {
+    const auto name = dir / fmt::format("{}.kept-{}{}{}", stem, ::getpid(), n ? fmt::format("-{}", n) : "", extension);
+    std::error_code ec;
+    if (!std::filesystem::exists(name, ec)) return name;
+  }
+}
+
 }  // namespace
 
 AtomicOutput::AtomicOutput(std::filesystem::path destination, IfExists policy)
@@ -48,6 +60,16 @@ AtomicOutput::~AtomicOutput() {
   }
 }
 
+std::filesystem::path AtomicOutput::keep_aside() {
+  keep_temporary_ = true;
+  const auto kept = kept_name(destination_);
+  std::error_code ec;
+  std::filesystem::rename(temporary_, kept, ec);
+  if (ec) return temporary_;  // it stays under its temporary name, which the message then gives
+  temporary_ = kept;
+  return kept;
+}
+
 void AtomicOutput::commit() {
   if (committed_) return;
   if (!std::filesystem::exists(temporary_))
@@ -64,17 +86,18 @@ void AtomicOutput::commit() {
     if (::link(temporary_.c_str(), destination_.c_str()) == 0) {
       ::unlink(temporary_.c_str());
     } else if (errno == EEXIST) {
-      keep_temporary_ = true;
-      throw Error(
-          fmt::format("{} appeared while this output was being written; not overwriting it. The new "
-                      "output is kept as {}",
-                      destination_.string(), temporary_.string()));
+      const auto kept = keep_aside();
+      throw OutputKeptAside(fmt::format("{} appeared while this output was being written; not overwriting it. The "
+                                        "new output is kept as {}",
+                                        destination_.string(), kept.string()),
+                            kept);
     } else {
       // Filesystems without hard links: check, then rename (a short race, reported if lost).
       if (std::filesystem::exists(destination_)) {
-        keep_temporary_ = true;
-        throw Error(fmt::format("{} already exists; not overwriting it. The new output is kept as {}",
-                                destination_.string(), temporary_.string()));
+        const auto kept = keep_aside();
+        throw OutputKeptAside(fmt::format("{} already exists; not overwriting it. The new output is kept as {}",
+                                          destination_.string(), kept.string()),
+                              kept);
       }
       std::error_code ec;
       std::filesystem::rename(temporary_, destination_, ec);

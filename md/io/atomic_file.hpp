@@ -5,12 +5,26 @@
 // was asked for (`--force`).
 
 #include <filesystem>
+#include <string>
+
+#include "md/io/h5.hpp"
 
 namespace haff::md::io {
 
+// A complete result that could not take its place (the destination appeared meanwhile) and was
+// kept under another name.
+class OutputKeptAside : public Error {
+ public:
+  OutputKeptAside(const std::string& message, std::filesystem::path kept_as)
+      : Error(message), kept(std::move(kept_as)) {}
+  std::filesystem::path kept;
+};
+
 class AtomicOutput {
  public:
-  enum class IfExists { refuse, replace };
+  // keep_aside: like refuse, but an existing file is only found at commit(), which then keeps the
+  // new result under its kept name (for a run that checked the path when it started).
+  enum class IfExists { refuse, replace, keep_aside };
 
   // Throws io::Error naming the path if it exists and policy is refuse. Creates the directory.
   AtomicOutput(std::filesystem::path destination, IfExists policy);
@@ -25,11 +39,14 @@ class AtomicOutput {
 
   // Makes the (closed) temporary file durable and gives it its final name. With policy refuse,
   // a file that appeared at the destination meanwhile is not replaced: commit throws, and the
-  // temporary is kept (the message names it) so the result is not lost.
+  // result is kept under "<stem>.kept-<pid><extension>" next to it (the message names it), a
+  // name that later runs do not remove as a stray temporary.
   void commit();
   [[nodiscard]] bool committed() const { return committed_; }
 
  private:
+  std::filesystem::path keep_aside();  // renames the temporary to the kept name and returns it
+
   std::filesystem::path destination_;
   std::filesystem::path temporary_;
   IfExists policy_;

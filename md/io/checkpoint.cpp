@@ -9,7 +9,19 @@ namespace haff::md::io {
 
 namespace {
 constexpr const char* format_name = "haff checkpoint";
-constexpr std::int64_t format_version = 1;
+// 2: every dataset carries a checksum (Fletcher32 filter on numbers, an FNV-1a hash attribute on
+// strings), verified when read. 1: the same layout without checksums (still read).
+constexpr std::int64_t format_version = 2;
+constexpr const char* text_hash = "fnv1a64";
+
+std::uint64_t fnv1a(std::string_view text) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
 
 void list_arrays(const h5::Group& group, const std::string& prefix, std::vector<std::string>& out) {
   for (const auto& child : group.children()) {
@@ -35,13 +47,13 @@ CheckpointWriter::CheckpointWriter(std::filesystem::path path)
 CheckpointWriter::~CheckpointWriter() = default;
 
 void CheckpointWriter::put(std::string_view name, std::span<const double> values) {
-  arrays_.write<double>(name, values, {values.size()});
+  arrays_.write_checksummed<double>(name, values);
 }
 void CheckpointWriter::put(std::string_view name, std::span<const std::int64_t> values) {
-  arrays_.write<std::int64_t>(name, values, {values.size()});
+  arrays_.write_checksummed<std::int64_t>(name, values);
 }
 void CheckpointWriter::put(std::string_view name, std::span<const std::uint64_t> values) {
-  arrays_.write<std::uint64_t>(name, values, {values.size()});
+  arrays_.write_checksummed<std::uint64_t>(name, values);
 }
 
 void CheckpointWriter::put(std::string_view name, const stats::EnsembleTable& table) {
@@ -55,16 +67,16 @@ void CheckpointWriter::put(std::string_view name, const stats::EnsembleTable& ta
 }
 
 void CheckpointWriter::set(std::string_view name, double value) {
-  scalars_.write_scalar<double>(name, value);
+  scalars_.write_checksummed<double>(name, std::span<const double>(&value, 1));
 }
 void CheckpointWriter::set(std::string_view name, std::int64_t value) {
-  scalars_.write_scalar<std::int64_t>(name, value);
+  scalars_.write_checksummed<std::int64_t>(name, std::span<const std::int64_t>(&value, 1));
 }
 void CheckpointWriter::set(std::string_view name, std::uint64_t value) {
-  scalars_.write_scalar<std::uint64_t>(name, value);
+  scalars_.write_checksummed<std::uint64_t>(name, std::span<const std::uint64_t>(&value, 1));
 }
 void CheckpointWriter::set(std::string_view name, std::string_view value) {
-  scalars_.write_string(name, value);
+  scalars_.write_string(name, value).set_attribute(text_hash, fnv1a(value));
 }
 
 void CheckpointWriter::commit() {
@@ -78,8 +90,9 @@ CheckpointReader::CheckpointReader(const std::filesystem::path& path) : file_(h5
   const auto root = file_.root();
   if (!root.has_attribute("format") || root.string_attribute("format") != format_name)
     throw Error(fmt::format("{} is not a haff checkpoint", path.string()));
-  const auto version = root.attribute<std::int64_t>("format_version");
-  if (version != format_version)
+  version_ = root.attribute<std::int64_t>("format_version");
+  const auto version = version_;
+  if (version != format_version && version != 1)
     throw Error(fmt::format("{} is a checkpoint of format {}, this haff reads format {}", path.string(), version,
                             format_version));
   arrays_ = root.open_group("arrays");
@@ -101,24 +114,33 @@ std::vector<std::string> CheckpointReader::array_names() const {
 
 namespace {
 template <h5::Element T>
-std::vector<T> read_exact(const h5::Group& group, std::string_view name, const char* type, const char* what) {
+std::vector<T> read_exact(const h5::Group& group, std::string_view name, const char* type, const char* what,
+                          bool checksummed) {
   if (!group.is_dataset(name))
     throw Error(fmt::format("checkpoint {} has no {} \"{}\"", group.describe(), what, std::string(name)));
   const auto ds = group.open_dataset(name);
   if (!ds.holds<T>())
     throw Error(fmt::format("checkpoint {} \"{}\" is not stored as {}", what, std::string(name), type));
-  return ds.read<T>();
+  // A dataset rewritten without its checksum cannot be trusted either.
+  if (checksummed && !ds.has_checksum())
+    throw Error(
+        fmt::format("{} has lost its checksum (it was rewritten); the checkpoint cannot be trusted", ds.describe()));
+  try {
+    return ds.read<T>();
+  } catch (const Error& e) {
+    throw Error(fmt::format("the checkpoint is damaged: {}", e.what()));
+  }
 }
 }  // namespace
 
 std::vector<double> CheckpointReader::doubles(std::string_view name) const {
-  return read_exact<double>(arrays_, name, "double", "array");
+  return read_exact<double>(arrays_, name, "double", "array", version_ >= 2);
 }
 std::vector<std::int64_t> CheckpointReader::int64s(std::string_view name) const {
-  return read_exact<std::int64_t>(arrays_, name, "int64", "array");
+  return read_exact<std::int64_t>(arrays_, name, "int64", "array", version_ >= 2);
 }
 std::vector<std::uint64_t> CheckpointReader::uint64s(std::string_view name) const {
-  return read_exact<std::uint64_t>(arrays_, name, "uint64", "array");
+  return read_exact<std::uint64_t>(arrays_, name, "uint64", "array", version_ >= 2);
 }
 
 stats::EnsembleTable CheckpointReader::table(std::string_view name) const {
@@ -131,17 +153,21 @@ stats::EnsembleTable CheckpointReader::table(std::string_view name) const {
 }
 
 double CheckpointReader::real(std::string_view name) const {
-  return read_exact<double>(scalars_, name, "double", "value").at(0);
+  return read_exact<double>(scalars_, name, "double", "value", version_ >= 2).at(0);
 }
 std::int64_t CheckpointReader::int64(std::string_view name) const {
-  return read_exact<std::int64_t>(scalars_, name, "int64", "value").at(0);
+  return read_exact<std::int64_t>(scalars_, name, "int64", "value", version_ >= 2).at(0);
 }
 std::uint64_t CheckpointReader::uint64(std::string_view name) const {
-  return read_exact<std::uint64_t>(scalars_, name, "uint64", "value").at(0);
+  return read_exact<std::uint64_t>(scalars_, name, "uint64", "value", version_ >= 2).at(0);
 }
 std::string CheckpointReader::text(std::string_view name) const {
   if (!scalars_.is_dataset(name)) throw Error(fmt::format("checkpoint has no value \"{}\"", std::string(name)));
-  return scalars_.open_dataset(name).read_string();
+  const auto ds = scalars_.open_dataset(name);
+  std::string value = ds.read_string();
+  if (version_ >= 2 && (!ds.has_attribute(text_hash) || ds.attribute<std::uint64_t>(text_hash) != fnv1a(value)))
+    throw Error(fmt::format("the checkpoint is damaged: {} does not match its checksum", ds.describe()));
+  return value;
 }
 
 std::string CheckpointReader::written_by() const {

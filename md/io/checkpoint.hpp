@@ -1,9 +1,11 @@
 #pragma once
 // A checkpoint container: named one-dimensional arrays (double, int64, uint64) and named scalars
 // and strings, written atomically (a checkpoint is replaced only by a complete one) and read back
-// bit for bit. It knows nothing about what it stores: the engine saves its arrays (positions,
-// velocities, local times, event-relevant state), RNG counters and observer accumulators under
-// names of its choosing; '/' in a name makes groups ("engine/velocity", "observers/vacf/sum").
+// bit for bit. Every entry carries a checksum (HDF5's Fletcher32 filter on numbers, an FNV-1a
+// hash on strings) that reading verifies: damaged bytes are an error naming the entry. It knows nothing about what it
+// stores: the engine saves its arrays (positions, velocities, local times, event-relevant state), RNG counters and
+// observer accumulators under names of its choosing; '/' in a name makes groups ("engine/velocity",
+// "observers/vacf/sum").
 
 #include <cstdint>
 #include <filesystem>
@@ -65,6 +67,7 @@ class CheckpointReader {
  private:
   h5::File file_;
   h5::Group arrays_, scalars_;
+  std::int64_t version_ = 0;
 };
 
 }  // namespace haff::md::io

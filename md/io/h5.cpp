@@ -33,6 +33,17 @@ std::string reason() {
       &messages);
   H5Eclear2(H5E_DEFAULT);
   if (messages.empty()) return "HDF5 gave no reason";
+  // A failed system call (a full disk, a lost file system) shows as "... errno = 28, error message
+  // = 'No space left on device', ..." deep in the stack: that is the reason to give.
+  for (const auto& m : messages) {
+    const std::string tag = "error message = '";
+    const auto at = m.find(tag);
+    if (at == std::string::npos) continue;
+    const auto end = m.find('\'', at + tag.size());
+    const std::string cause =
+        m.substr(at + tag.size(), end == std::string::npos ? std::string::npos : end - at - tag.size());
+    if (!cause.empty()) return cause + " (" + messages.front() + ")";
+  }
   if (messages.size() == 1 || messages.front() == messages.back()) return messages.front();
   return messages.front() + " (" + messages.back() + ")";
 }
@@ -165,6 +176,10 @@ Handle& Handle::operator=(Handle&& other) noexcept {
 
 void Handle::reset() noexcept {
   (void)close();
+}
+
+void Handle::release() noexcept {
+  id_ = H5I_INVALID_HID;
 }
 
 herr_t Handle::close() noexcept {
@@ -365,6 +380,22 @@ bool Dataset::holds() const {
   return H5Tequal(type.get(), file_type<T>()) > 0 || H5Tequal(type.get(), memory_type<T>()) > 0;
 }
 
+bool Dataset::has_checksum() const {
+  quiet();
+  Handle dcpl(H5Dget_create_plist(id()), H5Pclose);
+  if (!dcpl) return false;
+  const int filters = H5Pget_nfilters(dcpl.get());
+  for (int k = 0; k < filters; ++k) {
+    unsigned flags = 0;
+    std::size_t elements = 0;
+    unsigned filter_config = 0;
+    if (H5Pget_filter2(dcpl.get(), static_cast<unsigned>(k), &flags, &elements, nullptr, 0, nullptr, &filter_config) ==
+        H5Z_FILTER_FLETCHER32)
+      return true;
+  }
+  return false;
+}
+
 template <Element T>
 std::vector<T> Dataset::read() const {
   quiet();
@@ -519,6 +550,26 @@ Dataset Group::write(std::string_view path, std::span<const T> values, const std
   return ds;
 }
 
+template <Element T>
+Dataset Group::write_checksummed(std::string_view path, std::span<const T> values) const {
+  quiet();
+  const std::string p(path);
+  const hsize_t n = values.size(), unlimited = H5S_UNLIMITED;
+  // Chunks of at most 1 MiB; the dimension is extendible only so that an empty array can be chunked.
+  const hsize_t chunk = std::clamp<hsize_t>(n, 1, (1u << 20) / sizeof(T));
+  Handle space(check(H5Screate_simple(1, &n, &unlimited), [] { return std::string("cannot make a dataspace"); }),
+               H5Sclose);
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  check_status(H5Pset_chunk(dcpl.get(), 1, &chunk), [&] { return "cannot set the chunking of " + p; });
+  check_status(H5Pset_fletcher32(dcpl.get()), [&] { return "cannot set the checksum filter of " + p; });
+  Handle lcpl = intermediate_lcpl();
+  Dataset ds(Handle(check(H5Dcreate2(id(), p.c_str(), file_type<T>(), space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
+                          [&] { return fmt::format("cannot create dataset {} in {}", p, describe()); }),
+                    H5Dclose));
+  ds.write<T>(values);
+  return ds;
+}
+
 Dataset Group::write_string(std::string_view path, std::string_view text) const {
   quiet();
   const std::string p(path);
@@ -659,7 +710,11 @@ void File::flush() const {
 void File::close() {
   if (!handle_) return;
   quiet();
-  if (handle_.close() < 0) throw Error(fmt::format("HDF5: cannot close {}: {}", path_.string(), reason()));
+  // HDF5's reason is read before the handle's close clears the error stack.
+  const herr_t status = H5Fclose(handle_.get());
+  const std::string why = status < 0 ? reason() : std::string();
+  handle_.release();
+  if (status < 0) throw Error(fmt::format("HDF5: cannot close {}: {}", path_.string(), why));
 }
 
 // ---- explicit instantiations ---------------------------------------------------------------------
@@ -674,7 +729,8 @@ void File::close() {
   template void Dataset::write<T>(std::span<const T>) const;                                                 \
   template void Dataset::append<T>(std::span<const T>) const;                                                \
   template Dataset Group::write<T>(std::string_view, std::span<const T>, const std::vector<hsize_t>&) const; \
-  template Dataset Group::create_series<T>(std::string_view, const std::vector<hsize_t>&, hsize_t) const;
+  template Dataset Group::create_series<T>(std::string_view, const std::vector<hsize_t>&, hsize_t) const;    \
+  template Dataset Group::write_checksummed<T>(std::string_view, std::span<const T>) const;
 
 HAFF_H5_INSTANTIATE(double)
 HAFF_H5_INSTANTIATE(std::int64_t)

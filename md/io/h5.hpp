@@ -49,6 +49,7 @@ class Handle {
   explicit operator bool() const noexcept { return id_ >= 0; }
   void reset() noexcept;    // closes, ignoring failure (destructors must not throw)
   herr_t close() noexcept;  // closes and returns HDF5's status
+  void release() noexcept;  // forgets the identifier without closing it (it was closed elsewhere)
 
  private:
   hid_t id_ = H5I_INVALID_HID;
@@ -100,6 +101,8 @@ class Dataset : public Object {
   // The HDF5 type holds T exactly (same class, sign and width): for bit-exact round trips.
   template <Element T>
   [[nodiscard]] bool holds() const;
+  // Written with HDF5's Fletcher32 checksum filter (Group::write_checksummed).
+  [[nodiscard]] bool has_checksum() const;
 
   // All elements, flattened in C order, converted to T by HDF5 if the stored type differs.
   template <Element T>
@@ -141,6 +144,10 @@ class Group : public Object {
   Dataset write_scalar(std::string_view path, T value) const {
     return write<T>(path, std::span<const T>(&value, 1), {});
   }
+  // A one-dimensional dataset, chunked, with HDF5's Fletcher32 checksum filter on every chunk:
+  // reading a chunk whose bytes were damaged fails (the error says so) instead of returning them.
+  template <Element T>
+  Dataset write_checksummed(std::string_view path, std::span<const T> values) const;
   Dataset write_string(std::string_view path, std::string_view text) const;
   Dataset write_strings(std::string_view path, const std::vector<std::string>& texts) const;
 

@@ -95,10 +95,13 @@ struct H5mdWriter::Snapshots {
 };
 
 H5mdWriter::H5mdWriter(const config::RunConfig& config, Provenance provenance, bool force)
+    : H5mdWriter(config, std::move(provenance),
+                 force ? AtomicOutput::IfExists::replace : AtomicOutput::IfExists::refuse) {}
+
+H5mdWriter::H5mdWriter(const config::RunConfig& config, Provenance provenance, AtomicOutput::IfExists if_exists)
     : config_(config),
       provenance_(std::move(provenance)),
-      output_(std::make_unique<AtomicOutput>(config.output.path,
-                                             force ? AtomicOutput::IfExists::replace : AtomicOutput::IfExists::refuse)),
+      output_(std::make_unique<AtomicOutput>(config.output.path, if_exists)),
       file_(h5::File::create(output_->temporary())) {
   const auto root = file_.root();
   const auto h5md = root.create_group("h5md");

@@ -33,6 +33,8 @@ class H5mdWriter {
   // and writes /h5md and the resolved configuration at once. The provenance is completed and
   // written at commit().
   H5mdWriter(const config::RunConfig& config, Provenance provenance, bool force);
+  // The same with the policy for an existing file given directly (AtomicOutput::IfExists).
+  H5mdWriter(const config::RunConfig& config, Provenance provenance, AtomicOutput::IfExists if_exists);
   ~H5mdWriter();
   H5mdWriter(const H5mdWriter&) = delete;
   H5mdWriter& operator=(const H5mdWriter&) = delete;

@@ -6,4 +6,6 @@ target_sources(haff_md PRIVATE
   checkpoint.cpp
   ensemble.cpp
   output.cpp
+  memory_estimate.cpp
+  state_check.cpp
 )

@@ -9,6 +9,7 @@
 #include "md/io/checkpoint.hpp"
 #include "md/io/h5.hpp"
 #include "md/run/plan.hpp"
+#include "md/run/state_check.hpp"
 
 namespace haff::md::run {
 
@@ -166,6 +167,14 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& path) {
   }
   for (std::int64_t k : r.int64s("in_flight/realisations"))
     c.in_flight.emplace(k, get_state(r, fmt::format("in_flight/{}", k)));
+  // Damage the checksums cannot see (values rewritten by another program): nothing unphysical
+  // may be continued.
+  try {
+    for (std::size_t f = 0; f < c.snapshots.size(); ++f) check_snapshot(c.config, f, c.snapshots[f]);
+    for (const auto& [k, state] : c.in_flight) check_resumed_state(c.config, k, state);
+  } catch (const std::runtime_error& e) {
+    throw io::Error(fmt::format("{}: {}", path.string(), e.what()));
+  }
   return c;
 }
 

@@ -15,7 +15,10 @@ std::filesystem::path write_output(const config::RunConfig& config, const Ensemb
   provenance.notes.emplace("protocol",
                            "elastic equilibration (r = 1, no thermostat) to equilibration.tau, then tau = t = 0 "
                            "and production with the configured rule and thermostat");
-  io::H5mdWriter writer(config, std::move(provenance), force);
+  // The path was checked when the run started; a file that appeared there since is not replaced,
+  // and the result is kept next to it under a name the error gives.
+  io::H5mdWriter writer(config, std::move(provenance),
+                        force ? io::AtomicOutput::IfExists::replace : io::AtomicOutput::IfExists::keep_aside);
   for (const auto& s : run.snapshots) writer.append_snapshot(s.step, s.time, s.tau, s.position, s.velocity);
   writer.write_results(run.results);
   const auto path = writer.path();

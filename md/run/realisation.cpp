@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "md/collapse.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/run/engine_types.hpp"
 
@@ -142,9 +143,43 @@ class RealisationRun {
     for (;;) {
       StopCondition chunk = stop;
       chunk.events = engine_->counters().events + chunk_;
-      if (engine_->run(chunk).reason != StopReason::events) return;
+      const double time_before = engine_->time();
+      const std::uint64_t collisions_before = engine_->counters().collisions;
+      try {
+        if (engine_->run(chunk).reason != StopReason::events) return;
+      } catch (const InelasticCollapse& e) {
+        if (phase_ != Phase::production || c_.production.rule != config::CollisionRule::tc) throw;
+        throw InelasticCollapse(tc_collapse_advice(e.what(), time_before, collisions_before));
+      }
       poll();
     }
+  }
+
+  // Under the TC model a collapse means that t_c is too short for this density and restitution:
+  // the advice gives a t_c from the mean time between two collisions of a particle, measured over
+  // the last chunk of events (or the whole production phase when that chunk had none).
+  [[nodiscard]] std::string tc_collapse_advice(std::string message, double time_before,
+                                               std::uint64_t collisions_before) const {
+    if (const auto at = message.find(" Use the TC model"); at != std::string::npos) message.erase(at);
+    const double N = static_cast<double>(c_.system.N);
+    const auto collisions = engine_->counters().collisions;
+    double interval = collisions > collisions_before ? N * (engine_->time() - time_before) /
+                                                           (2.0 * static_cast<double>(collisions - collisions_before))
+                                                     : 0.0;
+    if (!(interval > 0.0) && collisions > 0) interval = N * engine_->time() / (2.0 * static_cast<double>(collisions));
+    const double tc = c_.production.t_c.value_or(0.0);
+    std::string advice = fmt::format(
+        " production.t_c = {} is too small for this density and restitution (production.r = {}): the measured "
+        "mean time between two collisions of a particle is {:.4g}",
+        tc, c_.production.r, interval);
+    // 10^-3 collision intervals leaves a dilute gas all but unchanged; beyond a tenth of the
+    // interval the TC model changes the gas it is meant to protect.
+    const double suggested = std::max(10.0 * tc, 1e-3 * interval);
+    if (interval > 0.0 && suggested <= 0.1 * interval)
+      advice += fmt::format("; try production.t_c = {:.3g}", suggested);
+    else
+      advice += "; a t_c that prevents this collapse would change the gas: raise production.r instead";
+    return message + advice + ".";
   }
 
   // Collisions and events of both phases so far.

@@ -45,3 +45,6 @@ add_test(NAME app.run_resume_missing_checkpoint
          COMMAND haff run --resume ${CMAKE_CURRENT_BINARY_DIR}/no_such.checkpoint)
 set_tests_properties(app.run_resume_missing_checkpoint PROPERTIES LABELS app
   PASS_REGULAR_EXPRESSION "no_such\\.checkpoint")
+
+# The fault-injection suite.
+add_subdirectory(faults)

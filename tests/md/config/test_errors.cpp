@@ -93,8 +93,12 @@ TEST(ConfigErrors, ConflictingAndInconsistentKeys) {
   expect_single_error({"system.N=2", "system.n=0.5"}, "the box edge (N/n)^(1/d) = 1.5874");
   expect_single_error({"system.n=1.5"}, "above close packing 0.7405 in d = 3");
   expect_single_error({"system.n=0.8"},
-                      "where random sequential placement saturates in d = 3: set "
+                      "the most random sequential placement reaches in reasonable time in d = 3: set "
                       "initial.placement = \"lattice\"");
+  // Just beyond the limit: the check refuses it (the placement would), and the message shows the
+  // digits that put it beyond.
+  expect_single_error({"system.n=0.5729577951308232"},
+                      "system.n = 0.5729577951308232 and system.sigma give packing fraction 0.300000000000000");
   expect_single_error({"checkpoint.path=haff.h5"}, "checkpoint.path = \"haff.h5\" is the same file as output.path");
 }
 

@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""Sizes that cannot fit in memory fail at once, before any allocation, with the memory estimate
+and the keys that drive it; `--check` prints the estimate; a signal during set-up ends the run
+with a checkpoint instead of being ignored.
+Usage: huge_sizes.py HAFF CONFIG WORKDIR"""
+import os
+import signal
+import subprocess
+import sys
+import time
+
+from common import Checks, fresh_dir, run
+
+haff, config, work = sys.argv[1:4]
+fresh_dir(work)
+c = Checks("huge_sizes")
+
+huge = [
+    (["--set", "system.N=1000000000000"], "system.N"),
+    (["--set", "system.N=1000000000000", "--set", "system.solver=\"dsmc\""], "system.N"),
+    (["--set", "system.N=1e12"], "system.N"),
+    (["--set", "sampling.histogram.tau=[0.0]", "--set", "sampling.histogram.bins=1000000000000"],
+     "sampling.histogram.bins"),
+    (["--set", "system.N=1000000000"], "system.N"),
+    (["--set", "ensemble.realisations=1e12"], "ensemble.realisations"),
+    (["--set", "sampling.tau.points=1e12"], "sampling.tau.points"),
+    (["--set", "sampling.lag.points=2000000000"], "sampling.lag.points"),
+]
+for k, (sets, key) in enumerate(huge):
+    out = os.path.join(work, f"huge{k}.h5")
+    status, _, err, seconds = run(haff, "run", config, *sets, "-o", out, "--quiet", timeout=30)
+    what = " ".join(sets)
+    if status is None:
+        c.check(False, f"{what}: still running after 30 s")
+        continue
+    c.check(status == 1, f"{what}: status {status} (want 1): {err.strip()[-300:]}")
+    c.check("memory" in err and key in err and "available" in err,
+            f"{what}: the message should give the estimate, name {key} and the available memory: {err.strip()[-300:]}")
+    c.check("bad_alloc" not in err, f"{what}: {err.strip()[-200:]}")
+    c.check(seconds < 10, f"{what}: took {seconds:.1f} s to fail (want at once)")
+    c.check(not os.path.exists(out + ".checkpoint"), f"{what}: a checkpoint was written")
+
+# --check prints the estimate (on stderr; stdout stays the configuration).
+status, out, err, _ = run(haff, "run", config, "--check")
+c.check(status == 0 and "memory estimate: about" in err and "[system]" in out, f"--check: {status}: {err}")
+status, out, err, _ = run(haff, "run", config, "--check", "--set", "system.N=1000000000000")
+c.check(status == 0 and "does not fit" in err and "system.N" in err, f"--check of a huge N: {status}: {err}")
+
+# A signal during set-up (the placement of 10^6 spheres takes seconds) is honoured: the run stops
+# with the signal's status instead of running on.
+for sig in (signal.SIGINT, signal.SIGTERM):
+    out = os.path.join(work, f"setup_{sig.name}.h5")
+    p = subprocess.Popen([haff, "run", config, "--set", "system.N=1000000", "--set", "ensemble.realisations=1",
+                          "-o", out, "--quiet"], stderr=subprocess.PIPE, text=True)
+    time.sleep(1.0)
+    sent = time.monotonic()
+    p.send_signal(sig)
+    try:
+        status = p.wait(timeout=60)
+        waited = time.monotonic() - sent
+    except subprocess.TimeoutExpired:
+        p.kill()
+        status, waited = None, 60.0
+    err = p.stderr.read()
+    c.check(status == 128 + sig, f"{sig.name} during set-up: status {status} (want {128 + sig}): {err.strip()}")
+    c.check(waited < 30, f"{sig.name} during set-up: took {waited:.1f} s to stop")
+    c.check(not os.path.exists(out), f"{sig.name} during set-up: an output was written")
+
+c.finish("huge sizes fail at once with the memory estimate; signals are honoured in set-up")
