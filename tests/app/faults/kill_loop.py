@@ -28,7 +28,7 @@ seed = 11
 tau = 20.0
 [production]
 r = 0.9
-tau_max = 40.0
+tau_max = 200.0
 [sampling]
 observables = ["time", "temperature", "velocity_moments"]
 two_time = ["velocity_autocorrelation", "mean_square_displacement"]
@@ -38,10 +38,10 @@ spacing = "linear"
 start = 0.0
 points = 11
 [ensemble]
-realisations = 3
+realisations = 4
 threads = 1
 [output]
-snapshots = [10.0]
+snapshots = [10.0, 150.0]
 [checkpoint]
 interval = 0.3
 """)

@@ -1,6 +1,6 @@
 # Output: the HDF5 wrapper, atomic files, checkpoints, the H5MD writer and reader, merging.
 haff_add_gtest(haff-test-io
-  SOURCES test_h5.cpp test_atomic.cpp test_checkpoint.cpp test_h5md.cpp
+  SOURCES test_h5.cpp test_atomic.cpp test_file_guard.cpp test_checkpoint.cpp test_h5md.cpp
   LIBS haff::md hdf5::hdf5)
 
 # Stand-in for the engine: writes a result file with synthetic values through the H5MD writer.

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -89,6 +91,8 @@ TEST(AtomicOutput, AFileAppearingDuringTheRunIsNotOverwritten) {
   }
   EXPECT_EQ(contents(dir / "run.txt"), "someone else's");
   EXPECT_EQ(contents(kept), "new") << "the new output is kept, not lost";
+  EXPECT_EQ(kept.filename().string(), "run.kept-" + std::to_string(::getpid()) + ".txt")
+      << "under a visible name that no later run removes as a stray temporary";
 }
 
 TEST(AtomicOutput, CommitWithoutAFileIsAnError) {
