@@ -15,11 +15,12 @@ namespace haff::md::run {
 namespace {
 
 // Peak resident bytes per particle of one realisation's solver, measured with `haff run --json`
-// (peak_rss_bytes at N = 2x10^5 and 8x10^5, one realisation, the slope): the engine's arrays,
-// cells and event calendar, and the initial placement's grid.
+// (the slope of peak_rss_bytes between N = 2x10^5 and 8x10^5, one realisation, the stored
+// velocities of one waiting time subtracted): the engine's arrays, cells and event calendar, and
+// the initial placement's grid. EDMD 184 (3D) and 170 (2D), DSMC 40 bytes.
 double solver_bytes_per_particle(const config::RunConfig& c) {
-  if (c.system.solver == config::Solver::dsmc) return c.dsmc.track_positions ? 140.0 : 100.0;
-  return c.system.d == 3 ? 420.0 : 360.0;
+  if (c.system.solver == config::Solver::dsmc) return c.dsmc.track_positions ? 40.0 + 3.0 * 8.0 : 40.0;
+  return c.system.d == 3 ? 185.0 : 170.0;
 }
 
 double grid_points(const config::GridConfig& g) {

@@ -36,7 +36,7 @@ c.check("production.t_c = 1e-12 is too small for this density and restitution" i
 interval = re.search(r"mean time between two collisions of a particle is ([0-9.e+-]+)", err)
 suggested = re.search(r"try production.t_c = ([0-9.e+-]+)", err)
 if c.check(interval and suggested, f"the measured interval and a suggested t_c: {err}"):
-    i, s = float(interval.group(1)), float(suggested.group(1))
+    i, s = float(interval.group(1).rstrip(".;")), float(suggested.group(1).rstrip(".;"))
     c.check(1e-12 < s <= 0.1 * i, f"suggested t_c {s} should exceed the given 1e-12 and stay below 0.1 x {i}")
 
 status, _, err, _ = run(haff, "run", cfg, "-o", os.path.join(work, "constant.h5"), "--quiet", "--set",
