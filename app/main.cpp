@@ -8,8 +8,10 @@
 #include "app/commands/commands.hpp"
 #include "haff/git_commit.hpp"
 #include "haff/version.hpp"
+#include "md/io/h5.hpp"
 
 int main(int argc, char** argv) {
+  haff::md::io::h5::skip_library_cleanup_at_exit();
   CLI::App app{"haff: event-driven molecular dynamics and kinetic theory of granular gases", "haff"};
   app.set_version_flag("--version", std::string("haff ") + haff::version + " (commit " + haff::git_commit + ")");
   app.require_subcommand(1);

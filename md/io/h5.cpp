@@ -664,6 +664,10 @@ void Group::copy(std::string_view source_path, const Group& destination, std::st
 
 // ---- File ----------------------------------------------------------------------------------------
 
+void skip_library_cleanup_at_exit() {
+  H5dont_atexit();
+}
+
 namespace {
 // File access: the 1.8 object format, and a strong close so that close() really closes the file
 // (every object in it) before it is renamed into place.

@@ -164,6 +164,11 @@ class Group : public Object {
   void copy(std::string_view source_path, const Group& destination, std::string_view destination_path) const;
 };
 
+// Tells HDF5 not to run its own clean-up at exit. HDF5 1.10 crashes there (H5F__close_cb) when a
+// file could not be closed, e.g. on a full disk; haff closes every file itself (a failure is an
+// error it reports), so nothing is lost. Call it first in main(), before any other HDF5 call.
+void skip_library_cleanup_at_exit();
+
 class File {
  public:
   // A new file; throws if `path` exists (HDF5's exclusive create).
