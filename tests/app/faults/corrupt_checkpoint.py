@@ -34,6 +34,10 @@ with h5py.File(intact, "r") as f:
     c.check(flight == [1], f"realisation 1 should be in flight, found {flight}")
     c.check("arrays/snapshots/0/position" in f, "the finished realisation's snapshot should be in the checkpoint")
 base = "arrays/in_flight/1/state/"
+# A copy to damage from: a damaged checkpoint that resumed would write r.h5 and remove the
+# checkpoint at its configured path.
+backup = os.path.join(work, "intact.backup")
+shutil.copyfile(intact, backup)
 
 
 def data_offset(path, name):
@@ -92,7 +96,7 @@ cases = [
 ]
 for k, (what, damage, words) in enumerate(cases):
     copy = os.path.join(work, f"damaged{k}.checkpoint")
-    shutil.copyfile(intact, copy)
+    shutil.copyfile(backup, copy)
     damage(copy)
     with open(copy, "rb") as f:
         before = f.read()
@@ -101,9 +105,12 @@ for k, (what, damage, words) in enumerate(cases):
     for w in words:
         c.check(w in err, f"{what}: the message should contain {w!r}: {err.strip()}")
     c.check(not os.path.exists(out), f"{what}: an output was written")
+    if os.path.exists(out):
+        os.remove(out)
     with open(copy, "rb") as f:
         c.check(f.read() == before, f"{what}: the checkpoint was changed")
 
+shutil.copyfile(backup, intact)
 status, _, err, _ = run(haff, "run", "--resume", intact, "--quiet")
 c.check(status == 0, f"the intact checkpoint must resume: {err}")
 if os.path.exists(out):
