@@ -3,7 +3,7 @@
 # THREADS (default 2) sets the ensemble runner's threads; extra arguments go to haff validate.
 # The statistical reference of the tier is compared when data/reference/<tier>.json exists.
 # The standard and full tiers also run the long-run integrity soak (validation/soak/soak.py: the
-# paper's protocol at N = 10^4 for 5x10^7 collisions; a few minutes), written to
+# paper's protocol at N = 10^4 for 5x10^7 collisions; about 6 CPU minutes), written to
 # out/validation/<tier>/soak/.
 set -euo pipefail
 build_dir=${1:-build}

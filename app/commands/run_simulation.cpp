@@ -197,9 +197,10 @@ int run_simulation(const std::optional<md::config::RunConfig>& given, const Simu
                : (config.ensemble.realisations + ranks.size() - 1) / std::max<std::int64_t>(ranks.size(), 1);
   const auto memory = md::run::estimate_memory(config, share);
   if (const auto available = md::run::available_memory_bytes(); available && memory.bytes > *available)
-    return fail(fmt::format("the run needs {} of memory, more than the {} available on this machine (MemAvailable "
-                            "in /proc/meminfo); lower the keys named, or run fewer realisations at once",
-                            memory.text(), md::run::byte_text(*available)),
+    return fail(fmt::format("the run needs about {} of memory, more than the {} available on this machine "
+                            "(MemAvailable in /proc/meminfo). Most of it: {}. Lower the keys named (or run fewer "
+                            "realisations at once: ensemble.threads, --realisations a:b)",
+                            md::run::byte_text(memory.bytes), md::run::byte_text(*available), memory.parts_text()),
                 1);
   if (interrupt_requested) return interrupted_before_start(root);
 

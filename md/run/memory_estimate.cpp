@@ -49,8 +49,18 @@ double values_per_sample(const std::string& name, const config::RunConfig& c) {
   return total;
 }
 
-std::string count_text(double x) {
-  return std::abs(x) < 1e15 && x == std::floor(x) ? fmt::format("{:.0f}", x) : fmt::format("{:.3g}", x);
+// How a grid's size is set: "sampling.lag.points = 50", or "sampling.lag (12 values)" for a list.
+std::string grid_key(const std::string& key, const config::GridConfig& g) {
+  switch (g.spacing) {
+    case config::GridSpacing::none:
+      return key + " (none)";
+    case config::GridSpacing::list:
+      return fmt::format("{} ({} values)", key, g.values.size());
+    case config::GridSpacing::linear:
+    case config::GridSpacing::log:
+      break;
+  }
+  return fmt::format("{}.points = {}", key, g.points);
 }
 
 }  // namespace
@@ -66,14 +76,18 @@ std::string byte_text(double bytes) {
   return u == 0 ? fmt::format("{:.0f} B", b) : fmt::format("{:.3g} {}", b, units[u]);
 }
 
-std::string MemoryEstimate::text() const {
-  std::string out = fmt::format("about {}", byte_text(bytes));
+std::string MemoryEstimate::parts_text() const {
   std::string list;
   for (const auto& p : parts) {
     if (p.bytes < 0.05 * bytes && !list.empty()) break;
     list += fmt::format("{}{} {} ({})", list.empty() ? "" : "; ", p.what, byte_text(p.bytes), p.keys);
   }
-  return list.empty() ? out : out + ": " + list;
+  return list;
+}
+
+std::string MemoryEstimate::text() const {
+  const std::string list = parts_text();
+  return fmt::format("about {}{}", byte_text(bytes), list.empty() ? "" : ": " + list);
 }
 
 MemoryEstimate estimate_memory(const config::RunConfig& c, std::int64_t realisations) {
@@ -121,15 +135,14 @@ MemoryEstimate estimate_memory(const config::RunConfig& c, std::int64_t realisat
   const double bins = static_cast<double>(s.histogram.bins);
   const double copies = 3.0;
   add("one-time records",
-      fmt::format("sampling.tau.points = {}, sampling.t.points = {}, {}", count_text(Ptau), count_text(Pt), R_key),
+      fmt::format("{}, {}, {}", grid_key("sampling.tau", s.tau), grid_key("sampling.t", s.t), R_key),
       copies * (R + running) * (Ptau + Pt) * one_time_values * 8.0);
   add("velocity histograms",
       fmt::format("sampling.histogram.bins = {}, sampling.histogram.tau ({} points), {}", s.histogram.bins,
                   s.histogram.tau.size(), R_key),
       copies * (R + running) * H * (kinds * bins + 1.0) * 8.0 + 2.0 * running * kinds * bins * 8.0);
   add("two-time records",
-      fmt::format("sampling.lag.points = {}, sampling.tau_w ({} waiting times), {}", count_text(L), s.tau_w.size(),
-                  R_key),
+      fmt::format("{}, sampling.tau_w ({} waiting times), {}", grid_key("sampling.lag", s.lag), s.tau_w.size(), R_key),
       (copies * R + 4.0 * running) * W * L * two_time_values * 8.0);
 
   // Snapshots of the first realisation: positions and velocities, in the run, the checkpoint and
@@ -140,8 +153,8 @@ MemoryEstimate estimate_memory(const config::RunConfig& c, std::int64_t realisat
   // The list of realisations and the sample grids (copied into each series and recorder).
   add("realisation bookkeeping", R_key, R * 64.0);
   add("sample grids",
-      fmt::format("sampling.tau.points = {}, sampling.t.points = {}, sampling.lag.points = {}", count_text(Ptau),
-                  count_text(Pt), count_text(L)),
+      fmt::format("{}, {}, {}", grid_key("sampling.tau", s.tau), grid_key("sampling.t", s.t),
+                  grid_key("sampling.lag", s.lag)),
       8.0 * (Ptau + Pt + L) * (4.0 + static_cast<double>(s.observables.size() + s.two_time.size())));
 
   std::sort(e.parts.begin(), e.parts.end(), [](const auto& a, const auto& b) { return a.bytes > b.bytes; });

@@ -31,8 +31,10 @@ struct MemoryEstimate {
   double bytes = 0.0;
   std::vector<MemoryPart> parts;  // largest first
 
-  // "about 1.2 GB: particles of the running realisations 1.1 GB (system.N = ..., ...), ..."
+  // "about 1.2 GB: particles of the running realisations 1.1 GB (system.N = ..., ...); ..."
   [[nodiscard]] std::string text() const;
+  // The parts above 5% of the total (at least one): "particles of ... 1.1 GB (system.N = ...); ..."
+  [[nodiscard]] std::string parts_text() const;
 };
 
 // `realisations` is the number this process runs (an MPI rank's share).
