@@ -46,13 +46,14 @@ c.check(status == 0 and "memory estimate: about" in err and "[system]" in out, f
 status, out, err, _ = run(haff, "run", config, "--check", "--set", "system.N=1000000000000")
 c.check(status == 0 and "does not fit" in err and "system.N" in err, f"--check of a huge N: {status}: {err}")
 
-# A signal during set-up (the placement of 10^6 spheres takes seconds) is honoured: the run stops
-# with the signal's status instead of running on.
+# A signal early in the run, while the initial state of 3x10^5 spheres is being built, is honoured:
+# the run stops with the signal's status instead of running on (a realisation still building its
+# state stops once it is built, a fraction of a second here; 30 s allows for a loaded machine).
 for sig in (signal.SIGINT, signal.SIGTERM):
     out = os.path.join(work, f"setup_{sig.name}.h5")
-    p = subprocess.Popen([haff, "run", config, "--set", "system.N=1000000", "--set", "ensemble.realisations=1",
+    p = subprocess.Popen([haff, "run", config, "--set", "system.N=300000", "--set", "ensemble.realisations=1",
                           "-o", out, "--quiet"], stderr=subprocess.PIPE, text=True)
-    time.sleep(1.0)
+    time.sleep(0.3)
     sent = time.monotonic()
     p.send_signal(sig)
     try:
