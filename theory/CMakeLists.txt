@@ -1,7 +1,7 @@
 # haff_theory: kinetic theory of the homogeneous granular gas (namespace haff::theory).
 # No dependency on md/: predictions are computed from parameters only.
 add_library(haff_theory
-  checks.cpp
+  preconditions.cpp
   statics.cpp
   sonine.cpp
   second_sonine.cpp

@@ -9,7 +9,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 #include "theory/collision_frequency.hpp"
 
 namespace haff::theory {

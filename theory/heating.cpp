@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 
 namespace haff::theory {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 
 namespace haff::theory {
 

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <Eigen/Dense>
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 
 namespace haff::theory {
 

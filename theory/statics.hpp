@@ -2,7 +2,7 @@
 // Equilibrium and homogeneous-state statics of hard spheres (d = 3) and hard disks (d = 2).
 // Units: lengths in sigma (diameter) unless sigma is given, number density n = N/V.
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 
 namespace haff::theory {
 

@@ -7,7 +7,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 #include "theory/collision_frequency.hpp"
 #include "theory/temperature_model.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 #include "theory/collision_frequency.hpp"
 
 namespace haff::theory {

@@ -13,7 +13,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 #include "theory/haff_law.hpp"
 #include "theory/sonine.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 #include "theory/collision_frequency.hpp"
 #include "theory/cooling.hpp"
 

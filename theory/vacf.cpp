@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 #include "theory/temperature_ode.hpp"
 
 namespace haff::theory {

@@ -1,5 +1,5 @@
 #pragma once
-// Figure data the checks produce and the plotting script draws (validation/report/plot_report.py):
+// Figure data the checks produce and the plotting script draws (validation/plots/plot_report.py):
 // theory as lines, simulation as points with error bars.
 
 #include <string>

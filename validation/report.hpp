@@ -7,7 +7,7 @@
 //                  configuration, checks (estimator, prediction, model terms and sources), figures
 //   report.html    self-contained: the same content with every figure embedded as a base64 PNG,
 //                  no external resources (a small inline script records that the images decoded)
-//   plot_data.json the figure data the C++ side computed, input of validation/report/plot_report.py
+//   plot_data.json the figure data the C++ side computed, input of validation/plots/plot_report.py
 //   figures/       <id>.png and <id>.pdf drawn by that script with matplotlib (/usr/bin/python3)
 
 #include <filesystem>
@@ -25,7 +25,7 @@ struct ReportOptions {
   std::string command_line;                 // recorded in the report
   bool plots = true;                        // run the plotting script
   std::string python = "/usr/bin/python3";  // Debian's, with matplotlib
-  std::filesystem::path plot_script;        // validation/report/plot_report.py
+  std::filesystem::path plot_script;        // validation/plots/plot_report.py
   std::string figure_formats = "png,pdf";   // what the script writes (the HTML embeds the PNGs)
   std::vector<Check> regression;            // compare_with_reference() results, if any
   std::string regression_reference;         // the reference file compared with

@@ -29,7 +29,7 @@ struct ValidateCli {
   std::string tier = "quick";
   std::string report;
   std::string scenarios = std::string(HAFF_SOURCE_DIR) + "/validation/scenarios";
-  std::string plot_script = std::string(HAFF_SOURCE_DIR) + "/validation/report/plot_report.py";
+  std::string plot_script = std::string(HAFF_SOURCE_DIR) + "/validation/plots/plot_report.py";
   std::vector<std::string> only;
   std::string simulator = "haff";
   std::string results;

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "md/config/schema.hpp"
+#include "md/init/placement.hpp"
 #include "md/thermostats/defaults.hpp"
 #include "theory/closed_form/collisions.hpp"
 #include "theory/closed_form/statics.hpp"
@@ -18,10 +19,6 @@ namespace haff::md::config {
 double close_packing_fraction(int d) {
   return theory::closed_form::close_packing_fraction(d);
 }
-double random_placement_limit(int d) {
-  return d == 3 ? 0.3828 : 0.5470;
-}
-
 std::vector<std::string> ignored_keys(const RunConfig& config, const std::set<std::string>& given) {
   std::vector<std::string> out;
   for (const auto& spec : schema())
@@ -174,17 +171,17 @@ class Checks {
                         format_real(edges[i]), s.N, format_real(*s.n), format_real(2.0 * s.sigma)));
       return;
     }
-    const double phi = s.packing_fraction();
+    const double phi = packing_fraction_in_box(s.d, static_cast<double>(s.N), s.sigma, edges);
     const std::string source = s.box ? "system.N, system.box and system.sigma"
                                      : fmt::format("system.n = {} and system.sigma", format_real(*s.n));
     if (phi >= close_packing_fraction(s.d)) {
       error(fmt::format("{} give packing fraction {:.4g}, above close packing {:.4f} in d = {}", source, phi,
                         close_packing_fraction(s.d), s.d));
     } else if (s.solver == Solver::edmd && c_.initial.placement == Placement::random &&
-               phi >= random_placement_limit(s.d) && clean({"initial.placement"})) {
+               beyond_random_placement_limit(s.d, phi) && clean({"initial.placement"})) {
       error(
-          fmt::format("{} give packing fraction {:.4g}, beyond {:.4f}, where random sequential placement "
-                      "saturates in d = {}: set initial.placement = \"lattice\"",
+          fmt::format("{} give packing fraction {}, beyond {}, the most random sequential placement reaches "
+                      "in reasonable time in d = {}: set initial.placement = \"lattice\"",
                       source, phi, random_placement_limit(s.d), s.d));
     }
   }

@@ -2,6 +2,7 @@
 // Steps of loading after each key has been read on its own (internal to md/config).
 
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -19,11 +20,8 @@ void resolve(RunConfig& config);
 std::vector<std::string> check(const RunConfig& config, const std::set<std::string>& given,
                                const std::set<std::string>& bad);
 
-// Upper packing fractions. Close packing: pi/sqrt(18) (3D, FCC/HCP), pi/sqrt(12) (2D, hexagonal).
-// Random sequential addition saturates at 0.3841 in 3D (Torquato, Uche and Stillinger, Phys. Rev. E
-// 74, 061308 (2006)) and 0.5472 in 2D (Hinrichsen, Feder and Jossang, J. Stat. Phys. 44, 793
-// (1986)): uniform random non-overlapping placement cannot reach beyond them.
+// Close packing: pi/sqrt(18) (3D, FCC/HCP), pi/sqrt(12) (2D, hexagonal). How far random placement
+// goes is md/init/placement.hpp's (random_placement_limit), shared with the placement itself.
 double close_packing_fraction(int d);
-double random_placement_limit(int d);
 
 }  // namespace haff::md::config

@@ -14,19 +14,31 @@ namespace haff::md {
 
 template <int D>
 double packing_fraction(const Box<D>& box, std::size_t n, double sigma) {
-  const double unit = theory::closed_form::unit_particle_volume(D);
-  return static_cast<double>(n) * unit * std::pow(sigma, D) / box.volume();
+  return packing_fraction_in_box(D, static_cast<double>(n), sigma, box.edge);
+}
+
+double random_placement_limit(int d) {
+  return d == 3 ? 0.30 : 0.45;
+}
+double packing_fraction_in_box(int d, double particles, double sigma, std::span<const double> edges) {
+  const double unit = theory::closed_form::unit_particle_volume(d);
+  double volume = 1.0;
+  for (double e : edges) volume *= e;
+  return particles * unit * std::pow(sigma, d) / volume;
+}
+bool beyond_random_placement_limit(int d, double packing_fraction) {
+  return !(packing_fraction <= random_placement_limit(d));
 }
 
 template <int D>
 std::vector<Vec<D>> random_placement(const Box<D>& box, std::size_t n, double sigma, std::uint64_t seed,
                                      std::uint64_t realisation) {
   const double phi = packing_fraction(box, n, sigma);
-  if (phi > max_random_packing_fraction<D>)
+  if (beyond_random_placement_limit(D, phi))
     throw std::invalid_argument(
-        fmt::format("initial.placement = \"random\" cannot reach packing fraction {:.4f} (at most {} in d = {}); use "
+        fmt::format("initial.placement = \"random\" cannot reach packing fraction {} (at most {} in d = {}); use "
                     "initial.placement = \"lattice\"",
-                    phi, max_random_packing_fraction<D>, D));
+                    phi, random_placement_limit(D), D));
   // Grid of cells with edge >= sigma: an overlap can only involve the 3^D cells around a point.
   // The edge is also at least the mean spacing (V/n)^(1/D), so the grid never has more cells than
   // particles (tiny spheres in a big box would otherwise ask for a grid that cannot be allocated).

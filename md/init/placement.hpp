@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "md/common/box.hpp"
@@ -16,16 +17,20 @@ namespace haff::md {
 template <int D>
 double packing_fraction(const Box<D>& box, std::size_t n, double sigma);
 
-// Largest packing fraction accepted for random placement. Random sequential addition jams at
-// 0.3841 in 3D [Torquato, Uche & Stillinger, PRE 74, 061308 (2006)] and 0.5470 in 2D [Hinrichsen,
-// Feder & Jossang, J. Stat. Phys. 44, 793 (1986)] and slows sharply well before; above these
-// limits use lattice placement.
-template <int D>
-constexpr double max_random_packing_fraction = D == 3 ? 0.30 : 0.45;
+// How far random placement goes. Random sequential addition saturates at 0.3841 in 3D (Torquato,
+// Uche and Stillinger, Phys. Rev. E 74, 061308 (2006)) and 0.5472 in 2D (Hinrichsen, Feder and
+// Jossang, J. Stat. Phys. 44, 793 (1986)) and slows sharply well before: random placement is
+// accepted up to 0.30 (3D) and 0.45 (2D). The configuration check (md/config/validate.cpp) and the
+// placement itself both use beyond_random_placement_limit, so a configuration that passes
+// `--check` is never refused by the placement.
+double random_placement_limit(int d);
+// N v_d sigma^d / V for the box edges, the one expression used by the check and the placement.
+double packing_fraction_in_box(int d, double particles, double sigma, std::span<const double> edges);
+bool beyond_random_placement_limit(int d, double packing_fraction);
 
 // Uniform random positions with no two closer than sigma, drawn one after the other and rejected
 // on overlap (checked over a cell grid, so O(N)). Throws std::invalid_argument when the packing
-// fraction exceeds max_random_packing_fraction or placement stalls.
+// fraction is beyond random_placement_limit or placement stalls.
 template <int D>
 std::vector<Vec<D>> random_placement(const Box<D>& box, std::size_t n, double sigma, std::uint64_t seed,
                                      std::uint64_t realisation);

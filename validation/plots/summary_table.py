@@ -3,7 +3,7 @@
 observable, measured +- stderr, predicted, tolerance, z, status) and every deviation with its
 explanation, for pasting into docs/validation.md ("Measured").
 
-Usage: /usr/bin/python3 validation/report/summary_table.py out/validation/standard/summary.json
+Usage: /usr/bin/python3 validation/plots/summary_table.py out/validation/standard/summary.json
 """
 import json
 import sys

@@ -1,4 +1,4 @@
-#include "theory/checks.hpp"
+#include "theory/preconditions.hpp"
 
 #include <cmath>
 #include <stdexcept>
