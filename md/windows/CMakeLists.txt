@@ -1,0 +1,2 @@
+# The windowed engine (md/windows/engine.hpp): instances compiled once.
+target_sources(haff_md PRIVATE engine.cpp)

@@ -1,0 +1,512 @@
+#pragma once
+// The windowed event-driven engine: exact hard-sphere dynamics without cell crossings.
+//
+// Time is cut into windows [T, T + W). At a window start every particle's swept box over the
+// window (md/windows/swept_grid.hpp) is binned into a uniform grid, and every pair that shares a
+// cell is tested once with the exact contact time (md/windows/pair_arithmetic.hpp). Each particle
+// keeps its earliest contact inside the window; predictions are invalidated lazily by velocity
+// change counters, as in the cell engine (md/engine.hpp). The window's events are processed in
+// time order from a calendar (md/calendar.hpp). After a velocity change a particle's new path
+// for the rest of the window gets a new box, which is added to the grid and tested against the
+// occupants of its cells: a pair whose paths meet is tested by whichever partner got its
+// current box last. There are no crossing events; a particle's cells are recomputed only at the
+// next window start, and a fast particle simply covers more cells. To keep that number bounded,
+// a box covers at most a fixed travel; a particle that gets further within the window has a
+// re-box event at the end of its box, where it gets the next box.
+//
+// Exactness: positions are stored at each particle's last velocity change and never advanced at
+// window starts, so contact times do not depend on the window history. A brute-force O(N^2)
+// reference with the same arithmetic (md/windows/reference.hpp) produces the same collisions in
+// the same order with bit-identical times (tests/md/windows/).
+//
+// The interface is the cell engine's (construction from an InitialState, run(stop), reset_clock(),
+// start/stop_thermostat(), observers, view(), counters(), save/load state), so the run driver
+// uses either.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "md/box.hpp"
+#include "md/calendar.hpp"
+#include "md/collapse.hpp"
+#include "md/counters.hpp"
+#include "md/engine.hpp"
+#include "md/marks.hpp"
+#include "md/observers/observer.hpp"
+#include "md/permute.hpp"
+#include "md/state_arrays.hpp"
+#include "md/stop.hpp"
+#include "md/thermostats/none.hpp"
+#include "md/vec.hpp"
+#include "md/view.hpp"
+#include "md/windows/pair_arithmetic.hpp"
+#include "md/windows/swept_grid.hpp"
+#include "md/windows/window_choice.hpp"
+
+namespace haff::md::windows {
+
+struct WindowOptions {
+  // Window length in mean free times at the current temperature (0: the default).
+  double window_mean_free_times = 0.0;
+  // A fixed window length in time units instead (0: follow the temperature).
+  double window = 0.0;
+  // Grid cell edge (0: chosen from the density and the window).
+  double cell_edge = 0.0;
+  // Travel covered by one box along an axis, in cell edges; a particle that gets further within a
+  // window has a re-box event.
+  double box_travel_cells = 2.0;
+  // Sort the particle arrays by cell every this many windows (0: never).
+  std::uint32_t reorder_every_windows = 4;
+  // End a window early when the overflow entries exceed this many per particle.
+  double max_overflow_per_particle = 8.0;
+};
+
+template <int D, class Rule, class Thermostat = NoThermostat<D>>
+class Engine {
+ public:
+  using rule_type = Rule;
+  using thermostat_type = Thermostat;
+  static constexpr int dimension = D;
+
+  Engine(const InitialState<D>& init, Rule rule, Thermostat thermostat = {}, EngineOptions options = {},
+         WindowOptions windows = {})
+      : box_(init.box),
+        sigma_(init.sigma),
+        mass_(init.mass),
+        n_(init.positions.size()),
+        rule_(std::move(rule)),
+        thermo_(std::move(thermostat)),
+        options_(options),
+        wopt_(windows) {
+    validate_initial(init);
+    allocate();
+    for (std::size_t i = 0; i < n_; ++i) {
+      Body<D>& b = bodies_[i];
+      for (int k = 0; k < D; ++k) {
+        b.x[k] = box_.wrap(init.positions[i][k], k);
+        b.v[k] = init.velocities[i][k];
+      }
+      ids_[i] = static_cast<std::uint32_t>(i);
+    }
+    rule_.resize(n_);
+    const OverlapReport o = check_overlaps();
+    if (o.overlapping)
+      throw std::invalid_argument(fmt::format("initial state: particles {} and {} overlap (distance {} < sigma {})",
+                                              o.id_i, o.id_j, o.min_distance, sigma_));
+    start_window(now_);
+  }
+
+  Engine(const StateArrays& s, Rule rule, Thermostat thermostat = {}, EngineOptions options = {},
+         WindowOptions windows = {})
+      : rule_(std::move(rule)), thermo_(std::move(thermostat)), options_(options), wopt_(windows) {
+    load_state(s);
+  }
+
+  // --- running -----------------------------------------------------------------------------------
+  RunResult run(const StopCondition& stop);
+  void reset_clock();
+  void start_thermostat() {
+    thermo_.start(now_, ids_);
+    start_window(now_);
+  }
+  void stop_thermostat() {
+    thermo_.stop();
+    start_window(now_);
+  }
+  Rule& rule() { return rule_; }
+  const Rule& rule() const { return rule_; }
+  const Thermostat& thermostat() const { return thermo_; }
+
+  void add_observer(Observer<D>& o) {
+    observers_.push_back(&o);
+    if (o.wants_collisions()) collision_observers_.push_back(&o);
+  }
+  void clear_observers() {
+    observers_.clear();
+    collision_observers_.clear();
+  }
+
+  // --- inspection ----------------------------------------------------------------------------------
+  [[nodiscard]] View<D> view() const { return view_at(now_); }
+  [[nodiscard]] std::size_t size() const { return n_; }
+  [[nodiscard]] double time() const { return now_; }
+  [[nodiscard]] double tau() const { return 2.0 * static_cast<double>(ctr_.collisions) / static_cast<double>(n_); }
+  [[nodiscard]] const Counters& counters() const { return ctr_; }
+  [[nodiscard]] const Box<D>& box() const { return box_; }
+  [[nodiscard]] double sigma() const { return sigma_; }
+  [[nodiscard]] double mass() const { return mass_; }
+  [[nodiscard]] std::uint64_t total_events() const { return total_events_; }
+  [[nodiscard]] const SweptGrid<D>& swept_grid() const { return grid_; }
+  [[nodiscard]] double cell_edge() const { return grid_.edge()[0]; }
+  // Windows started so far, the current window's length, and the re-box events so far.
+  [[nodiscard]] std::uint64_t windows_started() const { return windows_; }
+  [[nodiscard]] double window_length() const { return window_end_ - window_start_; }
+  [[nodiscard]] std::uint64_t reboxes() const { return reboxes_; }
+  [[nodiscard]] std::uint64_t pair_tests() const { return pair_tests_; }
+  [[nodiscard]] double rebuild_seconds() const { return rebuild_seconds_; }
+  [[nodiscard]] std::size_t memory_bytes() const;
+  [[nodiscard]] OverlapReport check_overlaps(double tolerance = 1e-10) const;
+
+  // --- checkpoints -------------------------------------------------------------------------------
+  [[nodiscard]] StateArrays save_state() const;
+
+ private:
+  // Per-particle event state: the best collision candidate in the window, the end of the current
+  // box, the calendar key and links, and the cells of the current box.
+  struct Slot {
+    double collision = never;
+    double horizon = never;  // end of the current box (<= window end)
+    double key = never;      // calendar time
+    std::uint32_t partner = no_particle;
+    std::uint32_t partner_count = 0;
+    std::int32_t calendar_next = -1;
+    std::int32_t calendar_bucket = calendar_absent;
+    BoxCells<D> cells{};
+  };
+  struct SlotLinks {
+    Slot* s = nullptr;
+    [[nodiscard]] double time(std::uint32_t i) const { return s[i].key; }
+    std::int32_t& next(std::uint32_t i) { return s[i].calendar_next; }
+    std::int32_t& bucket(std::uint32_t i) { return s[i].calendar_bucket; }
+  };
+
+  void validate_initial(const InitialState<D>& init) {
+    if (init.positions.size() != init.velocities.size())
+      throw std::invalid_argument("initial state: positions and velocities differ in number");
+    if (n_ < 2) throw std::invalid_argument(fmt::format("system.N must be at least 2, got {}", n_));
+    if (n_ >= (std::size_t{1} << 31)) throw std::invalid_argument("system.N must be below 2^31");
+    if (!(sigma_ > 0.0)) throw std::invalid_argument(fmt::format("system.sigma must be positive, got {}", sigma_));
+    if (!(mass_ > 0.0)) throw std::invalid_argument(fmt::format("system.mass must be positive, got {}", mass_));
+    for (const auto& v : init.velocities)
+      for (double c : v)
+        if (!std::isfinite(c)) throw std::invalid_argument("initial state: a velocity is not finite");
+    for (const auto& x : init.positions)
+      for (double c : x)
+        if (!std::isfinite(c)) throw std::invalid_argument("initial state: a position is not finite");
+  }
+
+  [[nodiscard]] double number_density() const { return static_cast<double>(n_) / box_.volume(); }
+  [[nodiscard]] double window_mean_free_times() const {
+    return wopt_.window_mean_free_times > 0.0 ? wopt_.window_mean_free_times : default_window_mean_free_times;
+  }
+
+  void allocate(const std::array<std::int32_t, D>* restored_cells = nullptr) {
+    sigma2_ = sigma_ * sigma_;
+    for (int k = 0; k < D; ++k) {
+      if (!(box_.edge[k] > 2.5 * sigma_))
+        throw std::invalid_argument(fmt::format(
+            "box edge {} along axis {} is shorter than 2.5 diameters: too small for the windowed engine", box_.edge[k],
+            k));
+      inverse_box_[k] = 1.0 / box_.edge[k];
+    }
+    if (restored_cells == nullptr) {
+      const double edge = wopt_.cell_edge > 0.0
+                              ? wopt_.cell_edge
+                              : default_window_cell_edge<D>(window_mean_free_times(), number_density(), sigma_);
+      grid_ = SweptGrid<D>(box_, edge);
+    } else {
+      grid_ = SweptGrid<D>(box_, *restored_cells);
+    }
+    for (int k = 0; k < D; ++k) {
+      // A box's travel stays below (L/2 - sigma)/2 so the image of a touching pair is the nearest
+      // one throughout the box's span (md/windows/pair_arithmetic.hpp).
+      travel_cap_[k] =
+          std::min(std::max(wopt_.box_travel_cells, 0.25) * grid_.edge()[k], 0.45 * (0.5 * box_.edge[k] - sigma_));
+      guard_[k] = 1e-9 * box_.edge[k];
+    }
+    bodies_.assign(n_, Body<D>{});
+    slots_.assign(n_, Slot{});
+    ids_.assign(n_, 0);
+    image_.assign(n_, std::array<std::int32_t, D>{});
+    queue_ = Calendar<SlotLinks>(SlotLinks{slots_.data()}, static_cast<std::uint32_t>(n_));
+    collapse_.block = options_.collapse_block;
+    collapse_.ratio = options_.collapse_ratio;
+    collapse_.reset(now_);
+  }
+
+  [[nodiscard]] View<D> view_at(double t) const {
+    const auto* base = reinterpret_cast<const std::byte*>(bodies_.data());
+    constexpr std::size_t stride = sizeof(Body<D>);
+    ParticleArrays<D> a{base + offsetof(Body<D>, v),
+                        stride,
+                        base + offsetof(Body<D>, x),
+                        stride,
+                        base + offsetof(Body<D>, t),
+                        stride,
+                        reinterpret_cast<const std::byte*>(ids_.data()),
+                        sizeof(std::uint32_t),
+                        image_.data()};
+    return View<D>(a, n_, box_, sigma_, mass_, t, ctr_);
+  }
+
+  // --- boxes ----------------------------------------------------------------------------------------
+  // End of the box that starts at time s: the window end, or earlier when the particle would
+  // travel further than the cap along some axis.
+  [[nodiscard]] double box_end(const Body<D>& b, double s) const {
+    double h = window_end_;
+    for (int k = 0; k < D; ++k) {
+      const double speed = std::abs(b.v[k]);
+      if (speed > 0.0) h = std::min(h, s + travel_cap_[k] / speed);
+    }
+    return h;
+  }
+  // Cells of the box swept over [s, h].
+  [[nodiscard]] BoxCells<D> box_cells(const Body<D>& b, double s, double h) const {
+    Vec<D> lo, hi;
+    for (int k = 0; k < D; ++k) {
+      const double vk = b.v[k];
+      const double a = b.x[k] + (vk == 0.0 ? 0.0 : vk * (s - b.t));
+      const double e = b.x[k] + (vk == 0.0 ? 0.0 : vk * (h - b.t));
+      const double half = 0.5 * sigma_ + guard_[k];
+      lo[k] = std::min(a, e) - half;
+      hi[k] = std::max(a, e) + half;
+    }
+    return grid_.cells_of(lo, hi);
+  }
+  // A new box for particle i from time s: entered into the grid's overflow.
+  void new_box(std::uint32_t i, double s) {
+    Slot& e = slots_[i];
+    e.horizon = box_end(bodies_[i], s);
+    e.cells = box_cells(bodies_[i], s, e.horizon);
+    grid_.insert(i, e.cells);
+  }
+
+  // --- pair tests ----------------------------------------------------------------------------------
+  [[nodiscard]] std::uint32_t next_stamp() {
+    if (++stamp_ == 0) {
+      for (auto& b : bodies_) b.stamp = 0;
+      stamp_ = 1;
+    }
+    return stamp_;
+  }
+  // Offers the collision of a and b at t to a (ties to the lower partner index).
+  bool offer(std::uint32_t a, std::uint32_t b, double t) {
+    Slot& e = slots_[a];
+    if (t < e.collision || (t == e.collision && b < e.partner)) {
+      e.collision = t;
+      e.partner = b;
+      e.partner_count = bodies_[b].count;
+      return true;
+    }
+    return false;
+  }
+  // Tests pair (i, j) at now_; offers a contact before both boxes end to both.
+  void test_pair(std::uint32_t i, std::uint32_t j, bool reschedule) {
+    ++pair_tests_;
+    const Slot& ei = slots_[i];
+    const Slot& ej = slots_[j];
+    // A contact later than both candidates improves neither.
+    const double limit = std::min({ei.horizon, ej.horizon, std::max(ei.collision, ej.collision)});
+    const double t = pair_contact_time<D>(bodies_[i], bodies_[j], now_, limit, box_, inverse_box_, sigma2_);
+    if (t == never) return;
+    offer(i, j, t);
+    if (offer(j, i, t) && reschedule) schedule(j);
+  }
+  // Tests i against every occupant of its current box's cells (each once).
+  void scan(std::uint32_t i) {
+    const std::uint32_t s = next_stamp();
+    bodies_[i].stamp = s;
+    grid_.for_each_entry(slots_[i].cells, [&](std::uint32_t j) {
+      Body<D>& b = bodies_[j];
+      if (b.stamp == s) return;
+      b.stamp = s;
+      test_pair(i, j, true);
+    });
+  }
+  // Window start: i against the occupants with a higher index, so every pair is tested once.
+  void scan_forward(std::uint32_t i) {
+    const std::uint32_t s = next_stamp();
+    grid_.for_each_entry(slots_[i].cells, [&](std::uint32_t j) {
+      if (j <= i) return;
+      Body<D>& b = bodies_[j];
+      if (b.stamp == s) return;
+      b.stamp = s;
+      test_pair(i, j, false);
+    });
+  }
+
+  [[nodiscard]] double event_key(std::uint32_t i) const {
+    const Slot& e = slots_[i];
+    double key = std::min(e.collision, e.horizon < window_end_ ? e.horizon : never);
+    if constexpr (Thermostat::has_particle_events) {
+      const double k = thermo_.particle_time(i);
+      if (k < window_end_) key = std::min(key, k);
+    }
+    return key;
+  }
+  void schedule(std::uint32_t i) {
+    Slot& e = slots_[i];
+    if (e.calendar_bucket != calendar_absent) queue_.remove(i);
+    const double key = event_key(i);
+    if (key < never) {
+      // A contact that round-off placed a hair before now is processed now.
+      e.key = std::max(key, now_);
+      queue_.insert(i);
+    }
+  }
+
+  // --- windows ---------------------------------------------------------------------------------------
+  void start_window(double T);
+  void reorder();
+
+  // --- events ----------------------------------------------------------------------------------------
+  void process(std::uint32_t i, double t) {
+    now_ = t;
+    ++ctr_.events;
+    ++total_events_;
+    Slot& e = slots_[i];
+    // The event is the earliest of the particle's collision candidate, the end of its box and its
+    // thermostat kick.
+    const double rebox = e.horizon < window_end_ ? e.horizon : never;
+    double kick = never;
+    if constexpr (Thermostat::has_particle_events) kick = thermo_.particle_time(i);
+    if (e.collision <= rebox && e.collision <= kick) {
+      const std::uint32_t j = e.partner;
+      if (bodies_[j].count == e.partner_count) {
+        collide(i, j);
+      } else {
+        ++ctr_.invalid_collisions;
+        e.collision = never;
+        e.partner = no_particle;
+        scan(i);
+        schedule(i);
+      }
+      return;
+    }
+    if constexpr (Thermostat::has_particle_events) {
+      if (kick <= rebox) {
+        advance_and_fold<D>(bodies_[i], t, box_, image_[i]);
+        thermo_.particle_kick(i, ids_[i], bodies_[i].v, t);
+        ++bodies_[i].count;
+        ++ctr_.particle_kicks;
+        e.collision = never;
+        e.partner = no_particle;
+        new_box(i, t);
+        scan(i);
+        schedule(i);
+        return;
+      }
+    }
+    // Re-box: the path goes on beyond the current box.
+    ++reboxes_;
+    new_box(i, e.horizon);
+    scan(i);
+    schedule(i);
+  }
+
+  void collide(std::uint32_t i, std::uint32_t j) {
+    if (collapse_.on_collision(now_, now_ - bodies_[i].t, now_ - bodies_[j].t))
+      throw InelasticCollapse(fmt::format(
+          "inelastic collapse at t = {}: {} collisions at a single instant (the last between particles {} and {}). "
+          "Use the TC model (rule \"tc\") or a larger restitution coefficient.",
+          now_, collapse_.instant_collisions, ids_[i], ids_[j]));
+    const Impulse<D> imp =
+        collide_bodies<D>(bodies_[i], bodies_[j], i, j, now_, box_, mass_, rule_, image_[i], image_[j]);
+    if (imp.grazing) {
+      ++ctr_.grazing;
+    } else {
+      ++ctr_.collisions;
+      ctr_.virial -= mass_ * imp.f * norm2<D>(imp.r);
+      ctr_.energy_loss += imp.loss;
+      if (!collision_observers_.empty()) {
+        CollisionEvent<D> c{now_, i, j, ids_[i], ids_[j], imp.r, {}, imp.e, imp.loss};
+        for (int k = 0; k < D; ++k) c.impulse[k] = -mass_ * imp.f * imp.r[k];
+        for (auto* o : collision_observers_) o->on_collision(c);
+      }
+    }
+    for (const std::uint32_t p : {i, j}) {
+      Slot& e = slots_[p];
+      e.collision = never;
+      e.partner = no_particle;
+      new_box(p, now_);
+    }
+    scan(i);
+    scan(j);
+    schedule(i);
+    schedule(j);
+  }
+
+  void global_action(double t);
+
+  // --- marks -----------------------------------------------------------------------------------------
+  void refresh_marks() {
+    double action = never;
+    if constexpr (Thermostat::has_global_actions) action = thermo_.next_global_time();
+    const RunMarks m = next_marks(stop_, observers_, n_, action);
+    time_mark_ = m.time;
+    collision_mark_ = m.collisions;
+  }
+  bool on_collision_mark(StopReason& reason) {
+    sample_tau_marks(observers_, ctr_.collisions, n_, [&] { return view_at(now_); });
+    if (stops_at_collisions(stop_, ctr_.collisions, n_, reason)) return true;
+    refresh_marks();
+    return false;
+  }
+  bool on_time_mark(double t, StopReason& reason) {
+    t = std::max(t, now_);
+    now_ = t;
+    if constexpr (Thermostat::has_global_actions) {
+      if (thermo_.next_global_time() <= t) global_action(t);
+    }
+    sample_time_marks(observers_, t, [&] { return view_at(t); });
+    if (stop_.time <= t) {
+      reason = StopReason::time;
+      return true;
+    }
+    refresh_marks();
+    return false;
+  }
+
+  void load_state(const StateArrays& s);
+
+  // ------------------------------------------------------------------------------------------------
+  Box<D> box_{};
+  Vec<D> inverse_box_{};
+  double sigma_ = 1.0, sigma2_ = 1.0, mass_ = 1.0;
+  std::size_t n_ = 0;
+  Rule rule_;
+  Thermostat thermo_;
+  EngineOptions options_;
+  WindowOptions wopt_;
+
+  SweptGrid<D> grid_;
+  Vec<D> travel_cap_{}, guard_{};
+  HugeVector<Body<D>> bodies_;
+  HugeVector<Slot> slots_;
+  std::vector<std::uint32_t> ids_;
+  std::vector<std::array<std::int32_t, D>> image_;
+  Calendar<SlotLinks> queue_;
+  std::uint32_t stamp_ = 0;
+
+  double now_ = 0.0;
+  double window_start_ = 0.0, window_end_ = 0.0;
+  std::uint64_t windows_ = 0, windows_since_reorder_ = 0;
+  std::uint64_t events_at_window_start_ = 0;
+  double last_event_rate_ = 0.0;
+  std::uint64_t reboxes_ = 0, pair_tests_ = 0;
+  double rebuild_seconds_ = 0.0;
+  bool end_window_early_ = false;
+  Counters ctr_;
+  std::uint64_t total_events_ = 0;
+  std::uint64_t next_overlap_check_ = 0;
+  CollapseDetector collapse_;
+
+  std::vector<Observer<D>*> observers_;
+  std::vector<Observer<D>*> collision_observers_;
+  StopCondition stop_{};
+  double time_mark_ = never;
+  std::uint64_t collision_mark_ = std::numeric_limits<std::uint64_t>::max();
+};
+
+}  // namespace haff::md::windows
+
+#include "md/windows/engine_impl.hpp"

@@ -1,0 +1,413 @@
+#pragma once
+// Out-of-line members of windows::Engine (md/windows/engine.hpp): the run loop, window starts,
+// reordering, global thermostat actions, the overlap checker and checkpoint state. Included by
+// engine.hpp; do not include directly.
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace haff::md::windows {
+
+template <int D, class Rule, class Thermostat>
+RunResult Engine<D, Rule, Thermostat>::run(const StopCondition& stop) {
+  stop_ = stop;
+  refresh_marks();
+  StopReason reason{};
+  if (ctr_.collisions >= collision_mark_ && on_collision_mark(reason)) return {reason};
+  if (time_mark_ <= now_ && on_time_mark(now_, reason)) return {reason};
+  if (ctr_.events >= stop_.events) return {StopReason::events};
+  const auto overflow_limit = static_cast<std::size_t>(wopt_.max_overflow_per_particle * static_cast<double>(n_));
+  for (;;) {
+    const std::uint32_t i = queue_.top();
+    const bool window_done = i == Calendar<SlotLinks>::none;
+    const double t = window_done ? never : slots_[i].key;
+    // A mark at the window's end comes before the next window starts: a global thermostat action
+    // there starts the next window itself.
+    if (window_done ? window_end_ >= time_mark_ : t > time_mark_) {
+      if (time_mark_ == never) return {StopReason::no_more_events};
+      if (on_time_mark(time_mark_, reason)) return {reason};
+      continue;
+    }
+    if (window_done) {
+      start_window(window_end_);
+      continue;
+    }
+    queue_.pop();
+    process(i, t);
+    if (collapse_.on_event(t, n_))
+      throw InelasticCollapse(
+          fmt::format("inelastic collapse at t = {}: the last {} events spanned {} (the block before: {}); particle {} "
+                      "collides repeatedly. Use the TC model (rule \"tc\") or a larger restitution coefficient.",
+                      t, collapse_.block, collapse_.last_span, collapse_.reference, ids_[i]));
+    if (options_.overlap_check_every != 0 && total_events_ >= next_overlap_check_) {
+      next_overlap_check_ = total_events_ + options_.overlap_check_every;
+      const OverlapReport o = check_overlaps();
+      if (o.overlapping)
+        throw std::logic_error(fmt::format("overlap check after {} events: particles {} and {} at distance {} < {}",
+                                           total_events_, o.id_i, o.id_j, o.min_distance, sigma_));
+    }
+    // Dead overflow entries pile up where particles collide often (clusters): start afresh.
+    if (grid_.overflow_entries() > overflow_limit) start_window(now_);
+    if (ctr_.collisions >= collision_mark_ && on_collision_mark(reason)) return {reason};
+    if (ctr_.events >= stop_.events) return {StopReason::events};
+  }
+}
+
+template <int D, class Rule, class Thermostat>
+void Engine<D, Rule, Thermostat>::start_window(double T) {
+  const double cpu0 = thread_cpu_seconds();
+  if (windows_ > 0 && T > window_start_)
+    last_event_rate_ = static_cast<double>(total_events_ - events_at_window_start_) / (T - window_start_);
+  now_ = T;
+  double sum2 = 0.0;
+  for (const Body<D>& b : bodies_) sum2 += norm2<D>(b.v);
+  const double temperature = mass_ * sum2 / (D * static_cast<double>(n_));
+  double W = wopt_.window > 0.0
+                 ? wopt_.window
+                 : window_length_for<D>(window_mean_free_times(), number_density(), sigma_, temperature, mass_);
+  window_start_ = T;
+  window_end_ = T + W;
+  if (!(window_end_ > T)) window_end_ = std::nextafter(T, never);
+  if constexpr (Thermostat::has_global_actions) {
+    const double g = thermo_.next_global_time();
+    if (g > T) window_end_ = std::min(window_end_, g);
+  }
+  if (wopt_.reorder_every_windows > 0 && ++windows_since_reorder_ >= wopt_.reorder_every_windows) {
+    reorder();
+    windows_since_reorder_ = 0;
+  }
+  for (std::uint32_t i = 0; i < n_; ++i) {
+    Slot& e = slots_[i];
+    e.collision = never;
+    e.partner = no_particle;
+    e.horizon = box_end(bodies_[i], T);
+    e.cells = box_cells(bodies_[i], T, e.horizon);
+  }
+  grid_.build(n_, [&](std::size_t i) -> const BoxCells<D>& { return slots_[i].cells; });
+  for (std::uint32_t i = 0; i < n_; ++i) scan_forward(i);
+  const double width = last_event_rate_ > 0.0 ? 2.0 / last_event_rate_ : (W < never ? 2.0 * W / n_ : 1.0);
+  queue_.reset(T, width);
+  for (std::uint32_t i = 0; i < n_; ++i) {
+    slots_[i].calendar_bucket = calendar_absent;
+    schedule(i);
+  }
+  ++windows_;
+  events_at_window_start_ = total_events_;
+  rebuild_seconds_ += thread_cpu_seconds() - cpu0;
+}
+
+template <int D, class Rule, class Thermostat>
+void Engine<D, Rule, Thermostat>::reorder() {
+  // Counting sort by the grid cell of each particle's position at now_, stable within a cell.
+  std::vector<std::uint32_t> cell(n_);
+  std::vector<std::uint32_t> first(grid_.cells() + 1, 0);
+  for (std::uint32_t i = 0; i < n_; ++i) {
+    const Body<D>& b = bodies_[i];
+    Vec<D> x;
+    for (int k = 0; k < D; ++k) {
+      x[k] = b.x[k] + b.v[k] * (now_ - b.t);
+      x[k] -= std::floor(x[k] * inverse_box_[k]) * box_.edge[k];
+    }
+    cell[i] = static_cast<std::uint32_t>(grid_.cell_of_point(x));
+    ++first[cell[i] + 1];
+  }
+  for (std::size_t c = 1; c < first.size(); ++c) first[c] += first[c - 1];
+  std::vector<std::uint32_t> new_to_old(n_);
+  for (std::uint32_t i = 0; i < n_; ++i) new_to_old[first[cell[i]]++] = i;
+  permute_in_place(bodies_.data(), new_to_old);
+  permute_in_place(ids_, new_to_old);
+  permute_in_place(image_, new_to_old);
+  rule_.permute(new_to_old);
+  thermo_.permute(new_to_old);
+  ++ctr_.reorders;
+}
+
+template <int D, class Rule, class Thermostat>
+void Engine<D, Rule, Thermostat>::global_action(double t) {
+  now_ = t;
+  thermo_.begin_global(t);
+  Vec<D> sum{};
+  for (std::uint32_t i = 0; i < n_; ++i) {
+    Body<D>& b = bodies_[i];
+    advance_and_fold<D>(b, t, box_, image_[i]);
+    thermo_.kick(ids_[i], b.v);
+    ++b.count;
+    for (int k = 0; k < D; ++k) sum[k] += b.v[k];
+  }
+  if (thermo_.removes_centre_of_mass()) {
+    Vec<D> mean;
+    for (int k = 0; k < D; ++k) mean[k] = sum[k] / static_cast<double>(n_);
+    for (Body<D>& b : bodies_)
+      for (int k = 0; k < D; ++k) b.v[k] -= mean[k];
+  }
+  thermo_.end_global();
+  ++ctr_.global_actions;
+  // The kick's pass is the window rebuild: every prediction is redone anyway.
+  start_window(t);
+}
+
+template <int D, class Rule, class Thermostat>
+void Engine<D, Rule, Thermostat>::reset_clock() {
+  const double t0 = now_;
+  for (Body<D>& b : bodies_) b.t -= t0;
+  rule_.shift_time(t0);
+  thermo_.shift_time(t0);
+  now_ = 0.0;
+  window_start_ -= t0;
+  ctr_ = Counters{};
+  collapse_.reset(0.0);
+  start_window(0.0);
+}
+
+template <int D, class Rule, class Thermostat>
+OverlapReport Engine<D, Rule, Thermostat>::check_overlaps(double tolerance) const {
+  // Positions at now_, folded, binned into cells of edge >= sigma; neighbouring cells are compared.
+  std::vector<Vec<D>> x(n_);
+  for (std::size_t i = 0; i < n_; ++i) {
+    const Body<D>& b = bodies_[i];
+    for (int k = 0; k < D; ++k) {
+      x[i][k] = b.x[k] + b.v[k] * (now_ - b.t);
+      x[i][k] -= std::floor(x[i][k] * inverse_box_[k]) * box_.edge[k];
+      if (x[i][k] >= box_.edge[k]) x[i][k] = 0.0;
+    }
+  }
+  std::array<std::int64_t, D> count;
+  bool brute = false;
+  std::int64_t total = 1;
+  for (int k = 0; k < D; ++k) {
+    count[k] = std::min<std::int64_t>(static_cast<std::int64_t>(box_.edge[k] / (sigma_ * (1.0 + 1e-9))), 256);
+    brute = brute || count[k] < 3;
+    total *= count[k];
+  }
+  OverlapReport rep;
+  double min2 = never;
+  const auto consider = [&](std::size_t i, std::size_t j) {
+    double d2 = 0.0;
+    for (int k = 0; k < D; ++k) {
+      const double d = box_.minimum_image(x[j][k] - x[i][k], k);
+      d2 += d * d;
+    }
+    if (d2 < min2) {
+      min2 = d2;
+      rep.id_i = ids_[i];
+      rep.id_j = ids_[j];
+    }
+  };
+  if (brute) {
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = i + 1; j < n_; ++j) consider(i, j);
+  } else {
+    const auto coord = [&](std::size_t i, int k) {
+      return std::min<std::int64_t>(static_cast<std::int64_t>(x[i][k] / box_.edge[k] * static_cast<double>(count[k])),
+                                    count[k] - 1);
+    };
+    std::vector<std::uint32_t> first(static_cast<std::size_t>(total) + 1, 0), order(n_);
+    std::vector<std::int64_t> lin(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      std::int64_t l = 0, stride = 1;
+      for (int k = 0; k < D; ++k) {
+        l += coord(i, k) * stride;
+        stride *= count[k];
+      }
+      lin[i] = l;
+      ++first[static_cast<std::size_t>(l) + 1];
+    }
+    for (std::size_t c = 1; c < first.size(); ++c) first[c] += first[c - 1];
+    {
+      std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+      for (std::size_t i = 0; i < n_; ++i) order[fill[static_cast<std::size_t>(lin[i])]++] = static_cast<std::uint32_t>(i);
+    }
+    const int neighbours = D == 3 ? 27 : 9;
+    for (std::size_t i = 0; i < n_; ++i) {
+      for (int m = 0; m < neighbours; ++m) {
+        std::int64_t l = 0, stride = 1;
+        int rest = m;
+        for (int k = 0; k < D; ++k) {
+          std::int64_t c = coord(i, k) + rest % 3 - 1;
+          rest /= 3;
+          if (c < 0) c += count[k];
+          if (c >= count[k]) c -= count[k];
+          l += c * stride;
+          stride *= count[k];
+        }
+        const auto cs = static_cast<std::size_t>(l);
+        for (std::uint32_t e = first[cs]; e < first[cs + 1]; ++e)
+          if (order[e] > i) consider(i, order[e]);
+      }
+    }
+  }
+  rep.min_distance = std::sqrt(min2);
+  rep.overlapping = rep.min_distance < sigma_ * (1.0 - tolerance);
+  return rep;
+}
+
+template <int D, class Rule, class Thermostat>
+std::size_t Engine<D, Rule, Thermostat>::memory_bytes() const {
+  return bodies_.capacity() * sizeof(Body<D>) + slots_.capacity() * sizeof(Slot) +
+         ids_.capacity() * sizeof(std::uint32_t) + image_.capacity() * sizeof(image_[0]) + grid_.memory_bytes() +
+         queue_.memory_bytes();
+}
+
+}  // namespace haff::md::windows
+
+namespace haff::md::windows {
+
+// --- checkpoint state ------------------------------------------------------------------------------
+// The whole window state is saved (the grid's entries included), so a restored engine tests the
+// same pairs and counts the same events as an uninterrupted one.
+
+template <int D, class Rule, class Thermostat>
+StateArrays Engine<D, Rule, Thermostat>::save_state() const {
+  StateArrays s;
+  s.put_scalar("engine/dimension", std::int64_t{D});
+  s.put_scalar("engine/N", static_cast<std::uint64_t>(n_));
+  s.put("engine/box", std::vector<double>(box_.edge.begin(), box_.edge.end()));
+  s.put_scalar("engine/sigma", sigma_);
+  s.put_scalar("engine/mass", mass_);
+  s.put_scalar("engine/time", now_);
+  s.put_scalar("engine/total_events", total_events_);
+  s.put("engine/collapse", std::vector<double>{static_cast<double>(collapse_.in_block), collapse_.block_start,
+                                               collapse_.reference, collapse_.last_span, collapse_.event_interval,
+                                               static_cast<double>(collapse_.instant_collisions)});
+  save_counters(s, "engine", ctr_);
+  const auto& count = grid_.count();
+  s.put("windows/cells", std::vector<std::int64_t>(count.begin(), count.end()));
+  s.put("windows/options", std::vector<double>{wopt_.window_mean_free_times, wopt_.window, wopt_.box_travel_cells,
+                                               static_cast<double>(wopt_.reorder_every_windows),
+                                               wopt_.max_overflow_per_particle});
+  s.put("windows/times", std::vector<double>{window_start_, window_end_, last_event_rate_});
+  s.put("windows/counts", std::vector<std::uint64_t>{windows_, windows_since_reorder_, events_at_window_start_,
+                                                     reboxes_, pair_tests_, stamp_});
+  grid_.save(s);
+
+  std::vector<double> x(n_ * D), v(n_ * D), t(n_), coll(n_), horizon(n_);
+  std::vector<std::uint64_t> id(n_), count_v(n_), stamp(n_), partner_count(n_);
+  std::vector<std::int64_t> image(n_ * D), partner(n_), cells(n_ * 2 * D);
+  for (std::size_t i = 0; i < n_; ++i) {
+    const Body<D>& b = bodies_[i];
+    const Slot& e = slots_[i];
+    for (int k = 0; k < D; ++k) {
+      x[D * i + k] = b.x[k];
+      v[D * i + k] = b.v[k];
+      image[D * i + k] = image_[i][k];
+      cells[2 * D * i + k] = e.cells.first[k];
+      cells[2 * D * i + D + k] = e.cells.span[k];
+    }
+    t[i] = b.t;
+    count_v[i] = b.count;
+    stamp[i] = b.stamp;
+    id[i] = ids_[i];
+    coll[i] = e.collision;
+    horizon[i] = e.horizon;
+    partner[i] = e.partner == no_particle ? -1 : static_cast<std::int64_t>(e.partner);
+    partner_count[i] = e.partner_count;
+  }
+  s.put("particles/position", std::move(x), D);
+  s.put("particles/velocity", std::move(v), D);
+  s.put("particles/local_time", std::move(t));
+  s.put("particles/id", std::move(id));
+  s.put("particles/image", std::move(image), D);
+  s.put("particles/velocity_changes", std::move(count_v));
+  s.put("windows/stamp", std::move(stamp));
+  s.put("events/collision_time", std::move(coll));
+  s.put("events/partner", std::move(partner));
+  s.put("events/partner_changes", std::move(partner_count));
+  s.put("windows/horizon", std::move(horizon));
+  s.put("windows/box_cells", std::move(cells), 2 * D);
+  rule_.save(s);
+  thermo_.save(s);
+  return s;
+}
+
+template <int D, class Rule, class Thermostat>
+void Engine<D, Rule, Thermostat>::load_state(const StateArrays& s) {
+  if (s.scalar<std::int64_t>("engine/dimension") != D)
+    throw std::runtime_error("checkpoint: engine/dimension does not match this engine");
+  if (!s.has("windows/cells")) throw std::runtime_error("checkpoint: not a state of the windowed engine");
+  n_ = static_cast<std::size_t>(s.scalar<std::uint64_t>("engine/N"));
+  const auto& boxv = s.get<double>("engine/box", D);
+  for (int k = 0; k < D; ++k) box_.edge[k] = boxv[k];
+  sigma_ = s.scalar<double>("engine/sigma");
+  mass_ = s.scalar<double>("engine/mass");
+  const auto& o = s.get<double>("windows/options", 5);
+  wopt_.window_mean_free_times = o[0];
+  wopt_.window = o[1];
+  wopt_.box_travel_cells = o[2];
+  wopt_.reorder_every_windows = static_cast<std::uint32_t>(o[3]);
+  wopt_.max_overflow_per_particle = o[4];
+  const auto& cells_saved = s.get<std::int64_t>("windows/cells", D);
+  std::array<std::int32_t, D> count;
+  for (int k = 0; k < D; ++k) count[k] = static_cast<std::int32_t>(cells_saved[k]);
+  allocate(&count);
+  now_ = s.scalar<double>("engine/time");
+  total_events_ = s.scalar<std::uint64_t>("engine/total_events");
+  const auto& col = s.get<double>("engine/collapse", 6);
+  collapse_.in_block = static_cast<std::uint32_t>(col[0]);
+  collapse_.block_start = col[1];
+  collapse_.reference = col[2];
+  collapse_.last_span = col[3];
+  collapse_.event_interval = col[4];
+  collapse_.instant_collisions = static_cast<std::uint64_t>(col[5]);
+  ctr_ = load_counters(s, "engine");
+  const auto& times = s.get<double>("windows/times", 3);
+  window_start_ = times[0];
+  window_end_ = times[1];
+  last_event_rate_ = times[2];
+  const auto& counts = s.get<std::uint64_t>("windows/counts", 6);
+  windows_ = counts[0];
+  windows_since_reorder_ = counts[1];
+  events_at_window_start_ = counts[2];
+  reboxes_ = counts[3];
+  pair_tests_ = counts[4];
+  stamp_ = static_cast<std::uint32_t>(counts[5]);
+  grid_.load(s, n_);
+
+  const auto& x = s.get<double>("particles/position", n_, D);
+  const auto& v = s.get<double>("particles/velocity", n_, D);
+  const auto& t = s.get<double>("particles/local_time", n_);
+  const auto& id = s.get<std::uint64_t>("particles/id", n_);
+  const auto& image = s.get<std::int64_t>("particles/image", n_, D);
+  const auto& count_v = s.get<std::uint64_t>("particles/velocity_changes", n_);
+  const auto& stamp = s.get<std::uint64_t>("windows/stamp", n_);
+  const auto& coll = s.get<double>("events/collision_time", n_);
+  const auto& partner = s.get<std::int64_t>("events/partner", n_);
+  const auto& partner_count = s.get<std::uint64_t>("events/partner_changes", n_);
+  const auto& horizon = s.get<double>("windows/horizon", n_);
+  const auto& cells = s.get<std::int64_t>("windows/box_cells", n_, 2 * D);
+  for (std::size_t i = 0; i < n_; ++i) {
+    Body<D>& b = bodies_[i];
+    Slot& e = slots_[i];
+    for (int k = 0; k < D; ++k) {
+      b.x[k] = x[D * i + k];
+      b.v[k] = v[D * i + k];
+      image_[i][k] = static_cast<std::int32_t>(image[D * i + k]);
+      const std::int64_t first = cells[2 * D * i + k], span = cells[2 * D * i + D + k];
+      if (first < 0 || first >= count[k] || span < 1 || span > std::min<std::int64_t>(count[k], 255))
+        throw std::runtime_error("checkpoint: windows/box_cells out of range");
+      e.cells.first[k] = static_cast<std::int32_t>(first);
+      e.cells.span[k] = static_cast<std::uint8_t>(span);
+    }
+    b.t = t[i];
+    b.count = static_cast<std::uint32_t>(count_v[i]);
+    b.stamp = static_cast<std::uint32_t>(stamp[i]);
+    ids_[i] = static_cast<std::uint32_t>(id[i]);
+    if (partner[i] < -1 || partner[i] >= static_cast<std::int64_t>(n_))
+      throw std::runtime_error("checkpoint: events/partner out of range");
+    e.collision = coll[i];
+    e.horizon = horizon[i];
+    e.partner = partner[i] < 0 ? no_particle : static_cast<std::uint32_t>(partner[i]);
+    e.partner_count = static_cast<std::uint32_t>(partner_count[i]);
+  }
+  rule_.resize(n_);
+  rule_.load(s, n_);
+  thermo_.load(s, n_);
+  const double width = last_event_rate_ > 0.0 ? 2.0 / last_event_rate_ : 1.0;
+  queue_.reset(now_, width);
+  for (std::uint32_t i = 0; i < n_; ++i) {
+    slots_[i].calendar_bucket = calendar_absent;
+    schedule(i);
+  }
+}
+
+}  // namespace haff::md::windows

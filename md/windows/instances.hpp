@@ -1,0 +1,14 @@
+#pragma once
+// The windowed engine's instantiations compiled once into haff_md (md/windows/engine.cpp), the
+// same combinations as the cell engine's (md/engine_instances.hpp).
+
+#include "md/engine_instances.hpp"
+#include "md/windows/engine.hpp"
+
+namespace haff::md::windows {
+
+#define HAFF_MD_EXTERN_WINDOWS_ENGINE(D, R, T) extern template class Engine<D, R, T>;
+HAFF_MD_ENGINE_INSTANCES(HAFF_MD_EXTERN_WINDOWS_ENGINE)
+#undef HAFF_MD_EXTERN_WINDOWS_ENGINE
+
+}  // namespace haff::md::windows

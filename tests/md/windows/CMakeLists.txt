@@ -1,0 +1,6 @@
+# The windowed engine (md/windows/): exactness against the brute-force reference and the cell
+# engine, hard cases, invariants and checkpoints.
+haff_add_gtest(haff-test-windows
+  SOURCES test_exactness.cpp test_hard_cases.cpp test_invariants.cpp
+  LIBS haff::md
+  LABELS unit)
