@@ -203,9 +203,9 @@ class Engine {
     sigma2_ = sigma_ * sigma_;
     for (int k = 0; k < D; ++k) {
       if (!(box_.edge[k] > 2.5 * sigma_))
-        throw std::invalid_argument(fmt::format(
-            "box edge {} along axis {} is shorter than 2.5 diameters: too small for the windowed engine", box_.edge[k],
-            k));
+        throw std::invalid_argument(
+            fmt::format("box edge {} along axis {} is shorter than 2.5 diameters: too small for the windowed engine",
+                        box_.edge[k], k));
       inverse_box_[k] = 1.0 / box_.edge[k];
     }
     if (restored_cells == nullptr) {

@@ -216,7 +216,8 @@ OverlapReport Engine<D, Rule, Thermostat>::check_overlaps(double tolerance) cons
     for (std::size_t c = 1; c < first.size(); ++c) first[c] += first[c - 1];
     {
       std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-      for (std::size_t i = 0; i < n_; ++i) order[fill[static_cast<std::size_t>(lin[i])]++] = static_cast<std::uint32_t>(i);
+      for (std::size_t i = 0; i < n_; ++i)
+        order[fill[static_cast<std::size_t>(lin[i])]++] = static_cast<std::uint32_t>(i);
     }
     const int neighbours = D == 3 ? 27 : 9;
     for (std::size_t i = 0; i < n_; ++i) {
@@ -273,9 +274,9 @@ StateArrays Engine<D, Rule, Thermostat>::save_state() const {
   save_counters(s, "engine", ctr_);
   const auto& count = grid_.count();
   s.put("windows/cells", std::vector<std::int64_t>(count.begin(), count.end()));
-  s.put("windows/options", std::vector<double>{wopt_.window_mean_free_times, wopt_.window, wopt_.box_travel_cells,
-                                               static_cast<double>(wopt_.reorder_every_windows),
-                                               wopt_.max_overflow_per_particle});
+  s.put("windows/options",
+        std::vector<double>{wopt_.window_mean_free_times, wopt_.window, wopt_.box_travel_cells,
+                            static_cast<double>(wopt_.reorder_every_windows), wopt_.max_overflow_per_particle});
   s.put("windows/times", std::vector<double>{window_start_, window_end_, last_event_rate_});
   s.put("windows/counts", std::vector<std::uint64_t>{windows_, windows_since_reorder_, events_at_window_start_,
                                                      reboxes_, pair_tests_, stamp_});

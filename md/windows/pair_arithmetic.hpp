@@ -92,10 +92,10 @@ inline void advance_and_fold(Body<D>& b, double t, const Box<D>& box, std::array
 // What a collision did (for counters and observers).
 template <int D>
 struct Impulse {
-  Vec<D> r{};          // x_a - x_b at contact (minimum image)
-  double f = 0.0;      // v_a -= f r, v_b += f r
-  double e = 1.0;      // restitution used
-  double loss = 0.0;   // kinetic energy removed
+  Vec<D> r{};            // x_a - x_b at contact (minimum image)
+  double f = 0.0;        // v_a -= f r, v_b += f r
+  double e = 1.0;        // restitution used
+  double loss = 0.0;     // kinetic energy removed
   bool grazing = false;  // no normal approach after round-off: no impulse
 };
 

@@ -101,7 +101,8 @@ class SweptGrid {
     entries_.resize(start_.back());
     // start_[c] is used as the fill cursor of cell c, then restored.
     for (std::size_t i = 0; i < n; ++i)
-      for_each_cell(cells_of_particle(i), [&](std::int32_t c) { entries_[start_[c]++] = static_cast<std::uint32_t>(i); });
+      for_each_cell(cells_of_particle(i),
+                    [&](std::int32_t c) { entries_[start_[c]++] = static_cast<std::uint32_t>(i); });
     for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
     start_[0] = 0;
     std::fill(overflow_head_.begin(), overflow_head_.end(), -1);

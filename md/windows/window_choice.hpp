@@ -37,7 +37,7 @@ template <int D>
 // Window length: `mean_free_times` mean free times at temperature T (infinite when T = 0).
 template <int D>
 [[nodiscard]] inline double window_length_for(double mean_free_times, double number_density, double sigma, double T,
-                                          double mass) {
+                                              double mass) {
   const double w = dilute_collision_frequency<D>(number_density, sigma, T, mass);
   return w > 0.0 ? mean_free_times / w : std::numeric_limits<double>::infinity();
 }
