@@ -45,10 +45,10 @@ TEST(WindowsExactness, ResultDoesNotDependOnWindowOrCells) {
 
 // The cell engine moves positions at crossings, so its round-off differs and, growing about 20x
 // per collision, eventually reorders collisions. Until then the pairs are the same and in the same
-// order, with times equal to round-off. Measured (seeds 12-14, N = 2000): the pairs agree over
-// 2800-4100 collisions at n = 0.02 (2D and 3D) and 22000-31000 at phi = 0.3; the test asks for N
-// (two collisions per particle). Beyond that stretch the statistics are checked
-// (test_invariants.cpp).
+// order, with times that differ by the amplified round-off (measured up to ~1e-7 over the
+// stretch; the bound 1e-5 (1 + t) is far below a mean free time, ~7). Measured (seeds 12-14, N = 2000): the pairs agree
+// over 2800-4100 collisions at n = 0.02 (2D and 3D) and 22000-31000 at phi = 0.3; the test asks for N (two collisions
+// per particle). Beyond that stretch the statistics are checked (test_invariants.cpp).
 template <int D>
 void expect_same_as_cell_engine(std::size_t n, double density, std::uint64_t seed, Placement placement) {
   const auto init = make_initial_state<D>(n, density, placement, 1.0, seed);
@@ -61,7 +61,7 @@ void expect_same_as_cell_engine(std::size_t n, double density, std::uint64_t see
   cells.run(StopCondition::at_collisions(stretch));
   windows.run(StopCondition::at_collisions(stretch));
   ASSERT_EQ(first_difference(a.log, b.log, false), stretch);
-  for (std::size_t k = 0; k < stretch; ++k) EXPECT_NEAR(a.log[k].t, b.log[k].t, 1e-9 * (1.0 + a.log[k].t)) << k;
+  for (std::size_t k = 0; k < stretch; ++k) EXPECT_NEAR(a.log[k].t, b.log[k].t, 1e-5 * (1.0 + a.log[k].t)) << k;
 }
 
 TEST(WindowsExactness, SameCollisionsAsCellEngineWhileRoundOffAllows) {
