@@ -13,6 +13,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -24,6 +25,7 @@
 #include "app/commands/process_stats.hpp"
 #include "md/engine_instances.hpp"
 #include "md/init/initial_state.hpp"
+#include "md/windows/instances.hpp"
 
 namespace haff::app {
 
@@ -40,29 +42,61 @@ struct EngineBenchOptions {
   std::uint64_t seed = 1;
   double cell_edge = 0.0;
   double reorder = -1.0;
+  std::string scheme = "cells";
+  double window = 0.0;
   bool json = false;
 };
 
+// The engine of --scheme: the cell engine (md/engine.hpp) or the windowed one (md/windows/).
 template <int D>
+std::unique_ptr<md::Engine<D, md::ConstantRestitution>> make_bench_engine(
+    const EngineBenchOptions& o, const md::InitialState<D>& init, md::EngineOptions opt,
+    std::unique_ptr<md::Engine<D, md::ConstantRestitution>>*) {
+  opt.cell_edge = o.cell_edge;
+  if (o.reorder >= 0.0) opt.reorder_events_per_particle = o.reorder;
+  return std::make_unique<md::Engine<D, md::ConstantRestitution>>(init, md::ConstantRestitution(1.0),
+                                                                  md::NoThermostat<D>{}, opt);
+}
+template <int D>
+std::unique_ptr<md::windows::Engine<D, md::ConstantRestitution>> make_bench_engine(
+    const EngineBenchOptions& o, const md::InitialState<D>& init, md::EngineOptions opt,
+    std::unique_ptr<md::windows::Engine<D, md::ConstantRestitution>>*) {
+  md::windows::WindowOptions w;
+  w.cell_edge = o.cell_edge;
+  w.window_mean_free_times = o.window;
+  if (o.reorder == 0.0) w.reorder_every_windows = 0;  // --reorder 0: never; otherwise the default
+  return std::make_unique<md::windows::Engine<D, md::ConstantRestitution>>(init, md::ConstantRestitution(1.0),
+                                                                           md::NoThermostat<D>{}, opt, w);
+}
+
+template <int D, class EngineType>
 nlohmann::json bench_engine(const EngineBenchOptions& o) {
   using namespace haff::md;
   if (!(o.r > 0.0 && o.r <= 1.0)) throw std::invalid_argument(fmt::format("--r must lie in (0, 1], got {}", o.r));
   if (!(o.tau > 0.0)) throw std::invalid_argument(fmt::format("--tau must be positive, got {}", o.tau));
   if ((o.n > 0.0) == (o.phi > 0.0)) throw std::invalid_argument("give exactly one of --n and --phi");
+  if (o.window < 0.0) throw std::invalid_argument(fmt::format("--window must be >= 0, got {}", o.window));
   const double n = o.n > 0.0 ? o.n : number_density_for_packing_fraction<D>(o.phi, 1.0);
   const auto box = cubic_box_for_density<D>(o.N, n);
   const double phi = packing_fraction<D>(box, o.N, 1.0);
   const Placement placement = phi <= max_random_packing_fraction<D> ? Placement::random : Placement::lattice;
-  EngineOptions opt;
-  opt.cell_edge = o.cell_edge;
-  if (o.reorder >= 0.0) opt.reorder_events_per_particle = o.reorder;
-  Engine<D, ConstantRestitution> engine(
-      make_initial_state<D>(box, o.N, 1.0, 1.0, placement, VelocityDistribution::gaussian, 1.0, o.seed, 0),
-      ConstantRestitution(1.0), {}, opt);
+  std::unique_ptr<EngineType> owner = make_bench_engine<D>(
+      o, make_initial_state<D>(box, o.N, 1.0, 1.0, placement, VelocityDistribution::gaussian, 1.0, o.seed, 0),
+      EngineOptions{}, static_cast<std::unique_ptr<EngineType>*>(nullptr));
+  EngineType& engine = *owner;
   engine.run(StopCondition::at_tau(o.equilibration_tau));
   engine.reset_clock();
   engine.rule().set_restitution(o.r);
 
+  constexpr bool windowed = !std::is_same_v<EngineType, md::Engine<D, ConstantRestitution>>;
+  double rebuild0 = 0.0;
+  std::uint64_t windows0 = 0, reboxes0 = 0, tests0 = 0;
+  if constexpr (windowed) {
+    rebuild0 = engine.rebuild_seconds();
+    windows0 = engine.windows_started();
+    reboxes0 = engine.reboxes();
+    tests0 = engine.pair_tests();
+  }
   const bool phase_peak = reset_peak_rss();
   const double cpu0 = process_cpu_seconds();
   const auto wall0 = std::chrono::steady_clock::now();
@@ -74,33 +108,58 @@ nlohmann::json bench_engine(const EngineBenchOptions& o) {
   const auto coll = static_cast<double>(c.collisions);
   const auto ev = static_cast<double>(c.events);
   const std::uint64_t rss = peak_rss_bytes();
-  return {{"benchmark", "engine"},
-          {"d", D},
-          {"N", o.N},
-          {"n", n},
-          {"phi", phi},
-          {"r", o.r},
-          {"placement", placement == Placement::random ? "random" : "lattice"},
-          {"equilibration_tau", o.equilibration_tau},
-          {"cell_edge", engine.grid().edge[0]},
-          {"collisions", c.collisions},
-          {"events", c.events},
-          {"crossings", c.crossings},
-          {"invalid_collisions", c.invalid_collisions},
-          {"tau", engine.tau()},
-          {"time", engine.time()},
-          {"T", engine.view().temperature()},
-          {"wall_s", wall},
-          {"cpu_s", cpu},
-          {"collisions_per_s", coll / cpu},
-          {"collisions_per_wall_s", coll / wall},
-          {"events_per_s", ev / cpu},
-          {"ns_per_collision", 1e9 * cpu / coll},
-          {"ns_per_event", 1e9 * cpu / ev},
-          {"engine_bytes_per_particle", static_cast<double>(engine.memory_bytes()) / static_cast<double>(o.N)},
-          {"peak_rss_bytes", rss},
-          {"peak_rss_scope", phase_peak ? "timed phase" : "whole process"},
-          {"peak_rss_bytes_per_particle", static_cast<double>(rss) / static_cast<double>(o.N)}};
+  double cell_edge = 0.0;
+  if constexpr (windowed) {
+    cell_edge = engine.cell_edge();
+  } else {
+    cell_edge = engine.grid().edge[0];
+  }
+  nlohmann::json j = {
+      {"benchmark", "engine"},
+      {"scheme", windowed ? "windows" : "cells"},
+      {"d", D},
+      {"N", o.N},
+      {"n", n},
+      {"phi", phi},
+      {"r", o.r},
+      {"placement", placement == Placement::random ? "random" : "lattice"},
+      {"equilibration_tau", o.equilibration_tau},
+      {"cell_edge", cell_edge},
+      {"collisions", c.collisions},
+      {"events", c.events},
+      {"crossings", c.crossings},
+      {"invalid_collisions", c.invalid_collisions},
+      {"tau", engine.tau()},
+      {"time", engine.time()},
+      {"T", engine.view().temperature()},
+      {"wall_s", wall},
+      {"cpu_s", cpu},
+      {"collisions_per_s", coll / cpu},
+      {"collisions_per_wall_s", coll / wall},
+      {"events_per_s", ev / cpu},
+      {"ns_per_collision", 1e9 * cpu / coll},
+      {"ns_per_event", 1e9 * cpu / ev},
+      {"engine_bytes_per_particle", static_cast<double>(engine.memory_bytes()) / static_cast<double>(o.N)},
+      {"peak_rss_bytes", rss},
+      {"peak_rss_scope", phase_peak ? "timed phase" : "whole process"},
+      {"peak_rss_bytes_per_particle", static_cast<double>(rss) / static_cast<double>(o.N)}};
+  if constexpr (windowed) {
+    // Where the windowed scheme's time goes: window starts (binning and all-pairs tests) against
+    // the events in mid-window.
+    const double rebuild = engine.rebuild_seconds() - rebuild0;
+    j["window_mean_free_times"] = o.window > 0.0 ? o.window : md::windows::default_window_mean_free_times;
+    j["windows"] = engine.windows_started() - windows0;
+    j["reboxes"] = engine.reboxes() - reboxes0;
+    j["pair_tests_per_collision"] = static_cast<double>(engine.pair_tests() - tests0) / coll;
+    j["rebuild_fraction"] = cpu > 0.0 ? rebuild / cpu : 0.0;
+  }
+  return j;
+}
+
+template <int D>
+nlohmann::json bench_engine_scheme(const EngineBenchOptions& o) {
+  if (o.scheme == "windows") return bench_engine<D, md::windows::Engine<D, md::ConstantRestitution>>(o);
+  return bench_engine<D, md::Engine<D, md::ConstantRestitution>>(o);
 }
 
 void print(const nlohmann::json& j, bool json) {
@@ -129,10 +188,13 @@ void register_bench(CLI::App& app) {
   eng->add_option("--seed", eo->seed, "Random seed");
   eng->add_option("--cell-edge", eo->cell_edge, "Cell edge (0: chosen for the density)");
   eng->add_option("--reorder", eo->reorder, "Sort particles by cell every this many events per particle (0: never)");
+  eng->add_option("--scheme", eo->scheme, "Engine scheme: cells (cell crossings) or windows (crossing-free windows)")
+      ->check(CLI::IsMember({"cells", "windows"}));
+  eng->add_option("--window", eo->window, "windows: window length in mean free times (0: the default)");
   eng->add_flag("--json", eo->json, "Print one JSON object");
   eng->callback([eo] {
     if (eo->n == 0.0 && eo->phi == 0.0) eo->n = 0.02;
-    print(eo->d == 3 ? bench_engine<3>(*eo) : bench_engine<2>(*eo), eo->json);
+    print(eo->d == 3 ? bench_engine_scheme<3>(*eo) : bench_engine_scheme<2>(*eo), eo->json);
   });
 
   register_bench_thermostat(*bench);
