@@ -302,12 +302,10 @@ class Engine {
   // Tests pair (i, j) at now_; offers a contact before both boxes end to both.
   void test_pair(std::uint32_t i, std::uint32_t j, bool reschedule) {
     ++pair_tests_;
-    const Slot& ei = slots_[i];
-    const Slot& ej = slots_[j];
-    // A contact later than both candidates improves neither.
-    const double limit = std::min({ei.horizon, ej.horizon, std::max(ei.collision, ej.collision)});
-    const double t = pair_contact_time<D>(bodies_[i], bodies_[j], now_, limit, box_, inverse_box_, sigma2_);
-    if (t == never) return;
+    // Only i's event slot is read before the solve (j's is another cache miss, needed only when
+    // a contact is found): the contact must also come before j's box ends.
+    const double t = pair_contact_time<D>(bodies_[i], bodies_[j], now_, slots_[i].horizon, box_, inverse_box_, sigma2_);
+    if (t == never || !(t < slots_[j].horizon)) return;
     offer(i, j, t);
     if (offer(j, i, t) && reschedule) schedule(j);
   }

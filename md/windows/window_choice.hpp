@@ -42,11 +42,13 @@ template <int D>
   return w > 0.0 ? mean_free_times / w : std::numeric_limits<double>::infinity();
 }
 
-// Cell edge for windows of `mean_free_times`: one diameter plus 1.3 times the distance a particle
-// travels at the mean speed in one window (about mean_free_times mean free paths).
+// Cell edge for windows of `mean_free_times`: one diameter plus 0.9 times the distance a particle
+// travels at the mean speed in one window (about mean_free_times mean free paths); 3 sigma at
+// n = 0.02 and W = 0.2 mean free times, where the measured cost is flat between 3 and 4 sigma
+// (docs/engine.md, "Windowed scheme").
 template <int D>
 [[nodiscard]] inline double default_window_cell_edge(double mean_free_times, double number_density, double sigma) {
-  return sigma + 1.3 * mean_free_times * dilute_mean_free_path<D>(number_density, sigma);
+  return sigma + 0.9 * mean_free_times * dilute_mean_free_path<D>(number_density, sigma);
 }
 
 }  // namespace haff::md::windows
