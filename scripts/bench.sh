@@ -20,16 +20,22 @@ echo "== end to end (haff bench engine / thermostat) =="
 lines="$out/engine.jsonl"
 : > "$lines"
 run() { "$haff" bench "$@" --json | tee -a "$lines" > /dev/null; }
+# Both engine schemes of each configuration, one right after the other, so that they see the
+# same machine load: cells (cell crossings, md/engine.hpp) and windows (md/windows/).
+both() {
+  run engine "$@" --scheme cells
+  run engine "$@" --scheme windows
+}
 # The paper's density, free cooling (r = 0.9) and elastic (r = 1).
 for r in 0.9 1; do
-  run engine --d 3 --N 10000 --n 0.02 --r $r --tau 20 --seed 1
-  run engine --d 3 --N 100000 --n 0.02 --r $r --tau 10 --seed 1
-  run engine --d 3 --N 500000 --n 0.02 --r $r --tau 5 --seed 1
-  run engine --d 3 --N 2000000 --n 0.02 --r $r --tau 2 --equilibrate 1 --seed 1
+  both --d 3 --N 10000 --n 0.02 --r $r --tau 20 --seed 1
+  both --d 3 --N 100000 --n 0.02 --r $r --tau 10 --seed 1
+  both --d 3 --N 500000 --n 0.02 --r $r --tau 5 --seed 1
+  both --d 3 --N 2000000 --n 0.02 --r $r --tau 2 --equilibrate 1 --seed 1
 done
 # Dense gases (elastic; lattice start above the random-placement limit, longer equilibration).
 for phi in 0.1 0.3 0.5; do
-  run engine --d 3 --N 100000 --phi $phi --r 1 --tau 10 --equilibrate 5 --seed 1
+  both --d 3 --N 100000 --phi $phi --r 1 --tau 10 --equilibrate 5 --seed 1
 done
 # The white-noise thermostat at the paper's parameters.
 run thermostat --N 500000 --n 0.02 --r 0.8 --A 0.001 --tau 3 --seed 1
@@ -41,12 +47,23 @@ run dsmc --N 100000 --r 0.9 --kernel maxwell --tau 20
 import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
 json.dump(rows, open(sys.argv[2], "w"), indent=1)
-print(f"{'config':<34} {'coll/s (CPU)':>13} {'coll/s (wall)':>13} {'ns/coll':>9} {'events/coll':>11} {'RSS B/part':>10}")
+print(f"{'config':<34} {'scheme':<8} {'coll/s (CPU)':>13} {'coll/s (wall)':>13} {'ns/coll':>9} {'events/coll':>11} {'RSS B/part':>10}")
+def config(j):
+    return f"d={j['d']} N={j['N']:.0e} phi={j['phi']:.3f} r={j['r']}"
 for j in rows:
     if j["benchmark"] == "engine":
-        name = f"d={j['d']} N={j['N']:.0e} phi={j['phi']:.3f} r={j['r']}"
-        print(f"{name:<34} {j['collisions_per_s']:>13.0f} {j['collisions_per_wall_s']:>13.0f} {j['ns_per_collision']:>9.0f}"
-              f" {j['events'] / j['collisions']:>11.2f} {j['peak_rss_bytes_per_particle']:>10.0f}")
+        print(f"{config(j):<34} {j.get('scheme', 'cells'):<8} {j['collisions_per_s']:>13.0f} {j['collisions_per_wall_s']:>13.0f}"
+              f" {j['ns_per_collision']:>9.0f} {j['events'] / j['collisions']:>11.2f} {j['peak_rss_bytes_per_particle']:>10.0f}")
+# The two schemes side by side (each pair ran back to back).
+pairs = {}
+for j in rows:
+    if j["benchmark"] == "engine":
+        pairs.setdefault(config(j), {})[j.get("scheme", "cells")] = j
+print(f"\n{'config':<34} {'cells coll/s':>13} {'windows coll/s':>15} {'windows/cells':>14} {'rebuild share':>14}")
+for name, p in pairs.items():
+    if "cells" in p and "windows" in p:
+        c, w = p["cells"]["collisions_per_s"], p["windows"]["collisions_per_s"]
+        print(f"{name:<34} {c:>13.0f} {w:>15.0f} {w / c:>14.2f} {p['windows'].get('rebuild_fraction', 0):>14.2f}")
 for j in rows:
     if j["benchmark"] == "thermostat":
         print(f"\nthermostat N={j['N']} r={j['r']} A={j['A']} dt={j['dt']:.3f} ({j['dt_over_mean_free_time']} mean free times):")
