@@ -103,6 +103,17 @@ const char* name(Clock v) {
 const char* name(Solver v) {
   return v == Solver::edmd ? "edmd" : "dsmc";
 }
+const char* name(EngineScheme v) {
+  switch (v) {
+    case EngineScheme::automatic:
+      return "auto";
+    case EngineScheme::cells:
+      return "cells";
+    case EngineScheme::windows:
+      return "windows";
+  }
+  return "?";
+}
 const char* name(DsmcKernel v) {
   return v == DsmcKernel::hard_sphere ? "hard-sphere" : "maxwell";
 }

@@ -28,6 +28,10 @@ enum class Clock { tau, t };
 // equation (md/dsmc/), and the DSMC collision kernel.
 enum class Solver { edmd, dsmc };
 enum class DsmcKernel { hard_sphere, maxwell };
+// The event-driven engine's scheme: cells and crossing events (md/engine.hpp), crossing-free
+// windows (md/windows/engine.hpp), or the faster of the two for the packing fraction
+// (md/run/engine_scheme.hpp).
+enum class EngineScheme { automatic, cells, windows };
 
 struct SystemConfig {
   int d = 3;
@@ -114,6 +118,12 @@ struct DsmcConfig {
   bool operator==(const DsmcConfig&) const = default;
 };
 
+// EDMD only (system.solver = "edmd").
+struct EngineConfig {
+  EngineScheme scheme = EngineScheme::cells;
+  bool operator==(const EngineConfig&) const = default;
+};
+
 struct SamplingConfig {
   std::vector<std::string> observables{"time", "temperature", "kinetic_energy", "collision_rate", "velocity_moments"};
   std::vector<std::string> two_time{"velocity_autocorrelation"};
@@ -154,6 +164,7 @@ struct RunConfig {
   ProductionConfig production;
   ThermostatConfig thermostat;
   DsmcConfig dsmc;
+  EngineConfig engine;
   SamplingConfig sampling;
   EnsembleConfig ensemble;
   OutputConfig output;
@@ -171,6 +182,7 @@ const char* name(GridSpacing v);
 const char* name(Clock v);
 const char* name(Solver v);
 const char* name(DsmcKernel v);
+const char* name(EngineScheme v);
 
 // Every value of each enumeration, in declaration order: the names a configuration accepts.
 template <class E>
@@ -211,6 +223,10 @@ struct EnumNames<Solver> {
 template <>
 struct EnumNames<DsmcKernel> {
   static constexpr std::array values{DsmcKernel::hard_sphere, DsmcKernel::maxwell};
+};
+template <>
+struct EnumNames<EngineScheme> {
+  static constexpr std::array values{EngineScheme::automatic, EngineScheme::cells, EngineScheme::windows};
 };
 
 // The value of E named `value`; otherwise std::invalid_argument naming `key` and the accepted names.

@@ -195,6 +195,9 @@ Condition two_time_on() {
 Condition dsmc_solver() {
   return {[](const RunConfig& c) { return c.system.solver == Solver::dsmc; }, "`system.solver` = \"dsmc\""};
 }
+Condition edmd_solver() {
+  return {[](const RunConfig& c) { return c.system.solver == Solver::edmd; }, "`system.solver` = \"edmd\""};
+}
 Condition dsmc_kernel(DsmcKernel k, const char* text) {
   return {[k](const RunConfig& c) { return c.system.solver == Solver::dsmc && c.dsmc.kernel == k; }, text};
 }
@@ -414,6 +417,18 @@ std::vector<KeySpec> build_schema() {
                   .why("false: the homogeneous gas needs no positions.")
                   .used_when(dsmc_solver()));
 
+  // [engine]
+  k.push_back(
+      Key("engine.scheme", HAFF_FIELD(engine.scheme))
+          .doc("How the event-driven engine finds collisions: \"cells\" (a cell list with cell-crossing "
+               "events, md/engine.hpp), \"windows\" (crossing-free time windows with a swept-box grid, "
+               "md/windows/engine.hpp), or \"auto\": windows below packing fraction 0.02 with N >= 50000, cells "
+               "otherwise (docs/engine.md, \"Windowed scheme\", has the measurements). Both are exact and give the "
+               "same collisions as far as round-off allows; trajectories differ in the last bits.")
+          .why("\"cells\": the scheme every published result of this code was computed with, so "
+               "existing configurations give the same trajectories to the last bit.")
+          .used_when(edmd_solver()));
+
   // [sampling]
   k.push_back(Key("sampling.observables", HAFF_FIELD(sampling.observables))
                   .doc("One-time observables sampled on the tau grid (and on the t grid when it has points); "
@@ -574,6 +589,7 @@ std::string section_doc(std::string_view section) {
   if (section == "production") return "The measured phase: collision rule and when to stop.";
   if (section == "thermostat") return "Energy input during production.";
   if (section == "dsmc") return "The DSMC solver (`system.solver` = \"dsmc\", docs/dsmc.md).";
+  if (section == "engine") return "The event-driven engine (`system.solver` = \"edmd\", docs/engine.md).";
   if (section == "sampling") return "What is measured, and when.";
   if (section == "sampling.tau") return "The one-time sampling grid in tau (collisions per particle).";
   if (section == "sampling.t") return "An optional one-time sampling grid in time t.";

@@ -17,6 +17,7 @@
 
 #include "md/config/config.hpp"
 #include "md/run/solvers.hpp"
+#include "md/run/windows_solver.hpp"
 
 namespace haff::md::run {
 
@@ -71,8 +72,8 @@ decltype(auto) dispatch_dsmc(const config::RunConfig& c, F&& f) {
 }
 
 // Calls f.template operator()<Simulation>() with the simulation type of the configuration: the
-// engine (system.solver = "edmd") or the DSMC solver ("dsmc"). Throws Unavailable for a valid
-// choice that is not built in.
+// engine (system.solver = "edmd", in the scheme engine.scheme selects) or the DSMC solver ("dsmc"). Throws Unavailable
+// for a valid choice that is not built in.
 template <class F>
 decltype(auto) dispatch_simulation(const config::RunConfig& c, F&& f) {
   if (c.system.solver == config::Solver::dsmc) {
@@ -80,8 +81,11 @@ decltype(auto) dispatch_simulation(const config::RunConfig& c, F&& f) {
     if (c.system.d != 3) throw std::invalid_argument(fmt::format("system.d must be 2 or 3, got {}", c.system.d));
     return dispatch_dsmc<3>(c, f);
   }
-  return dispatch(
-      c, [&]<int D, class Rule, class Thermostat>() { return f.template operator()<Engine<D, Rule, Thermostat>>(); });
+  const bool windowed = uses_windows(c);
+  return dispatch(c, [&]<int D, class Rule, class Thermostat>() {
+    if (windowed) return f.template operator()<windows::Engine<D, Rule, Thermostat>>();
+    return f.template operator()<Engine<D, Rule, Thermostat>>();
+  });
 }
 
 // Throws Unavailable unless this build can run the configuration.

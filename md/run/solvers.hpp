@@ -95,6 +95,18 @@ inline dsmc::Parameters dsmc_parameters(const config::RunConfig& c, std::int64_t
   return p;
 }
 
+// The initial state of realisation r of an event-driven run (either engine scheme).
+template <int D>
+InitialState<D> engine_initial_state(const config::RunConfig& c, std::int64_t r) {
+  Box<D> box;
+  const auto edges = c.system.box_edges();
+  for (int k = 0; k < D; ++k) box.edge[k] = edges[static_cast<std::size_t>(k)];
+  const auto placement = c.initial.placement == config::Placement::lattice ? Placement::lattice : Placement::random;
+  return make_initial_state<D>(box, static_cast<std::size_t>(c.system.N), c.system.sigma, c.system.mass, placement,
+                               velocities_of(c.initial.velocity), c.initial.T0,
+                               static_cast<std::uint64_t>(c.system.seed), static_cast<std::uint64_t>(r));
+}
+
 template <class Simulation>
 struct SolverOps;
 
@@ -105,14 +117,7 @@ struct SolverOps<Engine<D, Rule, Thermostat>> {
   static constexpr int dimension = D;
 
   static std::unique_ptr<Sim> build(const config::RunConfig& c, std::int64_t r) {
-    Box<D> box;
-    const auto edges = c.system.box_edges();
-    for (int k = 0; k < D; ++k) box.edge[k] = edges[static_cast<std::size_t>(k)];
-    const auto placement = c.initial.placement == config::Placement::lattice ? Placement::lattice : Placement::random;
-    const auto init = make_initial_state<D>(box, static_cast<std::size_t>(c.system.N), c.system.sigma, c.system.mass,
-                                            placement, velocities_of(c.initial.velocity), c.initial.T0,
-                                            static_cast<std::uint64_t>(c.system.seed), static_cast<std::uint64_t>(r));
-    return std::make_unique<Sim>(init, make_rule(RuleTag<Rule>{}, c, 1.0),
+    return std::make_unique<Sim>(engine_initial_state<D>(c, r), make_rule(RuleTag<Rule>{}, c, 1.0),
                                  make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {

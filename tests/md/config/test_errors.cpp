@@ -34,9 +34,10 @@ TEST(ConfigErrors, UnknownKeyIsNamedWithSuggestionAndAllowedKeys) {
 }
 
 TEST(ConfigErrors, UnknownSectionIsNamed) {
-  expect_single_error(std::string(minimal_toml) + "[thermostats]\nkind = \"none\"\n", {},
-                      "unknown section \"thermostats\" (did you mean \"thermostat\"?); the sections are: system, "
-                      "initial, equilibration, production, thermostat, dsmc, sampling, ensemble, output, checkpoint");
+  expect_single_error(
+      std::string(minimal_toml) + "[thermostats]\nkind = \"none\"\n", {},
+      "unknown section \"thermostats\" (did you mean \"thermostat\"?); the sections are: system, "
+      "initial, equilibration, production, thermostat, dsmc, engine, sampling, ensemble, output, checkpoint");
   expect_single_error({"verbose=true"}, "unknown section \"verbose\"");
 }
 

@@ -1,0 +1,50 @@
+#pragma once
+// The windowed engine (md/windows/engine.hpp) in the run driver: built, restored and
+// reconfigured like the cell engine (md/run/solvers.hpp), and the rule that picks between the two
+// schemes (engine.scheme).
+
+#include <cstdint>
+#include <memory>
+
+#include "md/config/config.hpp"
+#include "md/run/solvers.hpp"
+#include "md/windows/instances.hpp"
+
+namespace haff::md::run {
+
+// engine.scheme = "auto" takes the windowed scheme for dilute, large systems and cells otherwise.
+// Measured side by side (docs/engine.md, "Windowed scheme"): at packing fraction 0.0105
+// (n = 0.02) windows are 1.2-1.4x faster at N = 10^5 and 5x10^5 but 0.65-0.9x at N = 10^4; at
+// packing fraction 0.05, 0.1 and 0.3 (N = 10^5) they are 0.58x, 0.35x and 0.27x.
+inline constexpr double windows_below_packing_fraction = 0.02;
+inline constexpr std::int64_t windows_from_particles = 50000;
+
+[[nodiscard]] inline bool uses_windows(const config::RunConfig& c) {
+  switch (c.engine.scheme) {
+    case config::EngineScheme::cells:
+      return false;
+    case config::EngineScheme::windows:
+      return true;
+    case config::EngineScheme::automatic:
+      break;
+  }
+  return c.system.packing_fraction() < windows_below_packing_fraction && c.system.N >= windows_from_particles;
+}
+
+template <int D, class Rule, class Thermostat>
+struct SolverOps<windows::Engine<D, Rule, Thermostat>> {
+  using Sim = windows::Engine<D, Rule, Thermostat>;
+  static constexpr int dimension = D;
+
+  static std::unique_ptr<Sim> build(const config::RunConfig& c, std::int64_t r) {
+    return std::make_unique<Sim>(engine_initial_state<D>(c, r), make_rule(RuleTag<Rule>{}, c, 1.0),
+                                 make_thermostat(ThermostatTag<Thermostat>{}, c, r));
+  }
+  static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
+    return std::make_unique<Sim>(s, make_rule(RuleTag<Rule>{}, c, 1.0),
+                                 make_thermostat(ThermostatTag<Thermostat>{}, c, r));
+  }
+  static void set_restitution(Sim& sim, double r) { sim.rule().set_restitution(r); }
+};
+
+}  // namespace haff::md::run
