@@ -30,6 +30,10 @@ enum class GridSpacing { none, linear, log, list };
 // The solver: event-driven molecular dynamics, or DSMC of the homogeneous Boltzmann-Enskog
 // equation (md/dsmc/).
 enum class Solver { edmd, dsmc };
+// The event-driven engine's scheme: cells and crossing events (md/edmd/engine.hpp), crossing-free
+// windows (md/edmd/windows/engine.hpp), or the faster of the two for the packing fraction
+// (md/run/engine_scheme.hpp).
+enum class EngineScheme { automatic, cells, windows };
 
 struct SystemConfig {
   int d = 3;
@@ -116,6 +120,12 @@ struct DsmcConfig {
   bool operator==(const DsmcConfig&) const = default;
 };
 
+// EDMD only (system.solver = "edmd").
+struct EngineConfig {
+  EngineScheme scheme = EngineScheme::cells;
+  bool operator==(const EngineConfig&) const = default;
+};
+
 struct SamplingConfig {
   std::vector<std::string> observables{"time", "temperature", "kinetic_energy", "collision_rate", "velocity_moments"};
   std::vector<std::string> two_time{"velocity_autocorrelation"};
@@ -156,6 +166,7 @@ struct RunConfig {
   ProductionConfig production;
   ThermostatConfig thermostat;
   DsmcConfig dsmc;
+  EngineConfig engine;
   SamplingConfig sampling;
   EnsembleConfig ensemble;
   OutputConfig output;
@@ -173,6 +184,7 @@ const char* name(GridSpacing v);
 const char* name(Clock v);
 const char* name(Solver v);
 const char* name(DsmcKernel v);
+const char* name(EngineScheme v);
 
 // Every value of each enumeration, in declaration order: the names a configuration accepts.
 template <class E>
@@ -213,6 +225,10 @@ struct EnumNames<Solver> {
 template <>
 struct EnumNames<DsmcKernel> {
   static constexpr std::array values{DsmcKernel::hard_sphere, DsmcKernel::maxwell};
+};
+template <>
+struct EnumNames<EngineScheme> {
+  static constexpr std::array values{EngineScheme::automatic, EngineScheme::cells, EngineScheme::windows};
 };
 
 // The value of E named `value`; otherwise std::invalid_argument naming `key` and the accepted names.

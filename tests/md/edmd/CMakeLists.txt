@@ -8,3 +8,4 @@ haff_add_gtest(haff-test-edmd-physics
   SOURCES test_physics.cpp test_steady_state.cpp
   LIBS haff::md_core GSL::gsl
   LABELS statistical)
+haff_add_subdirectories()
