@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "md/observers/registry.hpp"
+#include "md/run/plan.hpp"
 #include "md/stats/parallel.hpp"
 
 namespace haff::md::run {
@@ -41,7 +42,7 @@ double grid_points(const config::GridConfig& g) {
 double values_per_sample(const std::string& name, const config::RunConfig& c) {
   const ObservableEntry& entry = find_observable(name);
   double total = 0.0;
-  for (const auto& spec : entry.series(c)) {
+  for (const auto& spec : entry.series(recorder_options(c))) {
     double v = 1.0;
     for (std::size_t s : spec.value_shape) v *= static_cast<double>(s);
     total += v;
