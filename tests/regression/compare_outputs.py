@@ -15,7 +15,23 @@ import sys
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
 sys.path.insert(0, os.path.join(root, "tests", "app"))
-from h5compare import differences  # noqa: E402
+import h5py  # noqa: E402
+from h5compare import config, differences  # noqa: E402
+
+
+def missing_or_changed(reference, new, prefix=""):
+    """Keys of the reference configuration that the new one lacks or sets otherwise. A key added
+    since the reference was written may appear in the new one: its default keeps the old
+    behaviour, and the datasets show whether it does."""
+    out = []
+    for key, value in reference.items():
+        if key not in new:
+            out.append(prefix + key + " is missing")
+        elif isinstance(value, dict) and isinstance(new[key], dict):
+            out += missing_or_changed(value, new[key], prefix + key + ".")
+        elif new[key] != value:
+            out.append(f"{prefix}{key} = {new[key]!r}, was {value!r}")
+    return out
 
 haff, work = sys.argv[1:3]
 write = "--write" in sys.argv[3:]
@@ -40,7 +56,9 @@ for cfg in configs:
     expected = os.path.join(work, name + ".reference.h5")
     with gzip.open(reference, "rb") as src, open(expected, "wb") as dst:
         shutil.copyfileobj(src, dst)
-    problems = differences(expected, out)
+    problems = [p for p in differences(expected, out) if p != "the configurations differ"]
+    with h5py.File(expected, "r") as a, h5py.File(out, "r") as b:
+        problems += missing_or_changed(config(a), config(b))
     for p in problems:
         print(f"{name}: {p}")
     failures += bool(problems)

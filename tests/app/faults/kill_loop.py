@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""kill -9 at random moments: a run with a checkpoint every 0.3 s is killed at least 10 times,
+"""kill -9 at random moments: a run of several seconds with a checkpoint every 0.3 s is killed at least 10 times,
 each time at a moment drawn from a fixed-seed generator, and continued (with --resume when a
 checkpoint was left, afresh with --force when it was killed before its first one); the final file
 must equal the uninterrupted run's bit for bit, and no stray temporary may be left.
@@ -28,7 +28,7 @@ seed = 11
 tau = 20.0
 [production]
 r = 0.9
-tau_max = 200.0
+tau_max = 600.0
 [sampling]
 observables = ["time", "temperature", "velocity_moments"]
 two_time = ["velocity_autocorrelation", "mean_square_displacement"]
