@@ -18,6 +18,7 @@ add_executable(haff
   commands/theory_a2.cpp
   commands/theory_stability.cpp
   commands/theory_table.cpp
+  commands/theory_structure.cpp
   commands/validate.cpp
 )
 add_dependencies(haff haff_git_commit)

@@ -7,6 +7,7 @@ add_executable(haff-bench
   micro_layout.cpp
   micro_memory.cpp
   micro_predict.cpp
+  micro_velocity_field.cpp
 )
 target_include_directories(haff-bench PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(haff-bench PRIVATE haff::md benchmark::benchmark_main benchmark::benchmark haff::build_flags)

@@ -86,6 +86,17 @@ add_library(haff_random123 INTERFACE)
 add_library(Random123::Random123 ALIAS haff_random123)
 target_include_directories(haff_random123 SYSTEM INTERFACE ${RANDOM123_INCLUDE_DIR})
 
+# FFTW: the mesh FFTs of the real-space velocity correlation (md/observers/mesh_correlation.cpp).
+find_path(FFTW3_INCLUDE_DIR fftw3.h)
+find_library(FFTW3_LIBRARY fftw3)
+if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIBRARY)
+  haff_missing("FFTW 3" libfftw3-dev)
+endif()
+add_library(haff_fftw3 INTERFACE)
+add_library(FFTW3::fftw3 ALIAS haff_fftw3)
+target_include_directories(haff_fftw3 SYSTEM INTERFACE ${FFTW3_INCLUDE_DIR})
+target_link_libraries(haff_fftw3 INTERFACE ${FFTW3_LIBRARY})
+
 # MPI is optional: the ensemble runner spreads realisations over ranks when it is built in.
 set(HAFF_HAVE_MPI OFF)
 if(NOT HAFF_MPI STREQUAL "OFF")

@@ -10,7 +10,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git
-  libgsl-dev libsundials-dev libeigen3-dev libhdf5-dev
+  libgsl-dev libsundials-dev libeigen3-dev libhdf5-dev libfftw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libspdlog-dev librandom123-dev
   python3-matplotlib python3-h5py python3-numpy

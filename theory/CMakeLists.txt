@@ -15,6 +15,7 @@ add_library(haff_theory
   vacf.cpp
   transport.cpp
   stability.cpp
+  structure.cpp
 )
 add_library(haff::theory ALIAS haff_theory)
 target_include_directories(haff_theory PUBLIC ${CMAKE_SOURCE_DIR})
@@ -27,5 +28,5 @@ if(HAFF_NATIVE)
   # register inside Eigen's Householder reflections (_mm512_extractf64x4_pd, an intrinsic whose
   # pass-through operand is unused): a false positive in library code that -Werror turns into a
   # failed build. Only the file that runs Eigen's eigen-solver is exempted.
-  set_source_files_properties(stability.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  set_source_files_properties(stability.cpp structure.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()

@@ -5,8 +5,8 @@
 namespace haff::app {
 
 void register_theory(CLI::App& app) {
-  auto* theory =
-      app.add_subcommand("theory", "Kinetic-theory predictions (steady, haff, ode, vacf, a2, stability, table)");
+  auto* theory = app.add_subcommand(
+      "theory", "Kinetic-theory predictions (steady, haff, ode, vacf, a2, stability, table, structure)");
   theory->require_subcommand(1);
   theory_cli::register_steady(*theory);
   theory_cli::register_haff(*theory);
@@ -15,6 +15,7 @@ void register_theory(CLI::App& app) {
   theory_cli::register_a2(*theory);
   theory_cli::register_stability(*theory);
   theory_cli::register_table(*theory);
+  theory_cli::register_structure(*theory);
 }
 
 }  // namespace haff::app

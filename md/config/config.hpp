@@ -105,6 +105,17 @@ struct HistogramConfig {
   bool operator==(const HistogramConfig&) const = default;
 };
 
+// The velocity-field observables (structure_factor, velocity_correlation, transverse_correlation):
+// which wave vectors and which real-space mesh (md/observers/wave_shells.hpp).
+struct StructureConfig {
+  double exact_k = 3.0;              // every reciprocal-lattice vector up to this |k|, in units of 2 pi / L
+  double k_max = 2.0;                // the largest |k| of the sparse shells above, in units of 2 pi / sigma
+  std::int64_t sparse_shells = 6;    // log-spaced shells from exact_k to k_max, a few vectors each
+  std::int64_t mesh = 64;            // real-space mesh points per edge of the pair-correlation pass
+  std::int64_t two_time_shells = 3;  // the smallest shells followed by transverse_correlation
+  bool operator==(const StructureConfig&) const = default;
+};
+
 // DSMC only (system.solver = "dsmc").
 struct DsmcConfig {
   DsmcKernel kernel = DsmcKernel::hard_sphere;
@@ -123,6 +134,7 @@ struct SamplingConfig {
   GridConfig t{};
   GridConfig lag{GridSpacing::log, 0.1, std::nullopt, 50, {}, true};
   HistogramConfig histogram{};
+  StructureConfig structure{};
   bool operator==(const SamplingConfig&) const = default;
 };
 

@@ -198,6 +198,18 @@ Condition dsmc_solver() {
 Condition dsmc_kernel(DsmcKernel k, const char* text) {
   return {[k](const RunConfig& c) { return c.system.solver == Solver::dsmc && c.dsmc.kernel == k; }, text};
 }
+Condition structure_on() {
+  return {[](const RunConfig& c) {
+            auto named = [](const std::vector<std::string>& v, const char* name) {
+              return std::find(v.begin(), v.end(), name) != v.end();
+            };
+            return named(c.sampling.observables, "structure_factor") ||
+                   named(c.sampling.observables, "velocity_correlation") ||
+                   (!c.sampling.tau_w.empty() && named(c.sampling.two_time, "transverse_correlation"));
+          },
+          "`sampling.observables` names `structure_factor` or `velocity_correlation`, or `sampling.two_time` "
+          "names `transverse_correlation`"};
+}
 Condition histograms_on() {
   return {[](const RunConfig& c) { return !c.sampling.histogram.tau.empty(); },
           "`sampling.histogram.tau` is not empty"};
@@ -480,6 +492,38 @@ std::vector<KeySpec> build_schema() {
                   .why("Both: they are cheap (one pass over the velocities).")
                   .used_when(histograms_on()));
 
+  // [sampling.structure]
+  k.push_back(Key("sampling.structure.exact_k", HAFF_FIELD(sampling.structure.exact_k))
+                  .doc("Every reciprocal-lattice wave vector k = 2 pi (n_1/L_1, ..., n_d/L_d) with |k| up to this "
+                       "value, in units of 2 pi / L (L the longest edge), enters the density and velocity structure "
+                       "factors; each distinct |k| is one shell.")
+                  .at_least(1.0)
+                  .why("3: the 14 smallest shells of a cube (61 vectors in 3D), where hydrodynamics applies.")
+                  .used_when(structure_on()));
+  k.push_back(Key("sampling.structure.k_max", HAFF_FIELD(sampling.structure.k_max))
+                  .doc("Largest |k| of the sparse shells, in units of 2 pi / sigma. Each sparse shell holds the "
+                       "lattice vectors along the axes and the face and body diagonals (4 in 2D, 13 in 3D) nearest "
+                       "to its |k|.")
+                  .above(0.0)
+                  .why("2: beyond the first peak of S(k) at about 2 pi / sigma, where S tends to 1.")
+                  .used_when(structure_on()));
+  k.push_back(Key("sampling.structure.sparse_shells", HAFF_FIELD(sampling.structure.sparse_shells))
+                  .doc("Number of sparse shells, log-spaced from `exact_k` to `k_max`; 0: none.")
+                  .at_least(0)
+                  .why("6: the large-k approach to 1 at a cost below the exact shells' (docs/output.md).")
+                  .used_when(structure_on()));
+  k.push_back(Key("sampling.structure.mesh", HAFF_FIELD(sampling.structure.mesh))
+                  .doc("Mesh points per box edge of the real-space pair pass of `velocity_correlation`; pairs are "
+                       "binned by the separation of their mesh cells, in bins one mesh spacing wide out to L/2.")
+                  .at_least(4)
+                  .why("64: 2.6e5 cells in 3D, a few FFTs of 10 ms; a spacing of L/64.")
+                  .used_when(structure_on()));
+  k.push_back(Key("sampling.structure.two_time_shells", HAFF_FIELD(sampling.structure.two_time_shells))
+                  .doc("Number of smallest-|k| shells whose transverse current `transverse_correlation` follows.")
+                  .at_least(1)
+                  .why("3: the hydrodynamic shells.")
+                  .used_when(structure_on()));
+
   // [ensemble]
   k.push_back(Key("ensemble.realisations", HAFF_FIELD(ensemble.realisations))
                   .doc("Number of independent realisations.")
@@ -579,6 +623,7 @@ std::string section_doc(std::string_view section) {
   if (section == "sampling.t") return "An optional one-time sampling grid in time t.";
   if (section == "sampling.lag") return "The lags of the two-time functions, after each waiting time.";
   if (section == "sampling.histogram") return "Velocity histograms.";
+  if (section == "sampling.structure") return "Wave vectors and mesh of the velocity-field observables.";
   if (section == "ensemble") return "Independent realisations and how they are run.";
   if (section == "output") return "The HDF5 result file.";
   if (section == "checkpoint") return "Periodic saving of the full state, for `haff run --resume`.";

@@ -1,2 +1,4 @@
-# Observers and recorders are header-only templates; the registry is compiled once.
-target_sources(haff_md PRIVATE registry.cpp)
+# Observers and recorders are header-only templates; the registry, the wave-vector shells and the
+# FFTW mesh correlation are compiled once.
+target_sources(haff_md PRIVATE registry.cpp wave_shells.cpp mesh_correlation.cpp)
+target_link_libraries(haff_md PRIVATE FFTW3::fftw3)

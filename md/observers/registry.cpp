@@ -11,9 +11,13 @@
 #include "md/observers/kinetic_energy.hpp"
 #include "md/observers/mean_square_displacement.hpp"
 #include "md/observers/pressure.hpp"
+#include "md/observers/structure_factor.hpp"
+#include "md/observers/transverse_correlation.hpp"
 #include "md/observers/velocity_autocorrelation.hpp"
+#include "md/observers/velocity_correlation.hpp"
 #include "md/observers/velocity_histogram.hpp"
 #include "md/observers/velocity_moments.hpp"
+#include "md/observers/wave_shells.hpp"
 
 namespace haff::md {
 
@@ -106,6 +110,121 @@ ObservableEntry velocity_histogram() {
   return e;
 }
 
+// The velocity-field recorders take their wave vectors and mesh from the configuration's box,
+// which must have the recorder's dimension.
+void require_dimension(const RecorderSetup& s, int D, const char* name) {
+  if (s.config == nullptr || s.config->system.d != D)
+    throw std::invalid_argument(fmt::format("{}: needs the run configuration of a {}D system", name, D));
+}
+
+// The shell constants every structure series carries: mean |k| and vectors per shell.
+std::vector<std::pair<std::string, std::vector<double>>> shell_constants(const WaveShells& w, std::size_t shells) {
+  return {{"k", std::vector<double>(w.k.begin(), w.k.begin() + static_cast<std::ptrdiff_t>(shells))},
+          {"vectors", std::vector<double>(w.count.begin(), w.count.begin() + static_cast<std::ptrdiff_t>(shells))}};
+}
+
+ObservableEntry structure_factor() {
+  ObservableEntry e;
+  e.name = "structure_factor";
+  e.kind = ObservableKind::one_time;
+  e.summary =
+      "density and velocity structure factors S(k), S_par(k), S_perp(k) over shells of |k| ([sampling.structure])";
+  e.series = [](const config::RunConfig& c) {
+    const WaveShells w = make_wave_shells(c);
+    return std::vector<SeriesSpec>{SeriesSpec{
+        "structure_factor",
+        {w.shells(), structure_values},
+        "S = <|rho_k|^2>/N, S_par = <|khat.j_k|^2>/N, S_perp = <|j_k - (khat.j_k) khat|^2>/((d-1) N) averaged over "
+        "the wave vectors of each |k| shell (constants k, vectors), j_k = sum_j (v_j - V) exp(i k.x_j); and S_par, "
+        "S_perp times m/T of the same sample",
+        "1, length^2 / time^2 (S_par, S_perp), 1 (the last two)",
+        "shells [k], then S, S_par, S_perp, m S_par / T, m S_perp / T",
+        shell_constants(w, w.shells())}};
+  };
+  e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
+    require_dimension(s, 2, "structure_factor");
+    return std::make_unique<StructureFactorRecorder<2>>(s.clock, s.points, make_wave_shells(*s.config));
+  };
+  e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
+    require_dimension(s, 3, "structure_factor");
+    return std::make_unique<StructureFactorRecorder<3>>(s.clock, s.points, make_wave_shells(*s.config));
+  };
+  return e;
+}
+
+ObservableEntry velocity_correlation() {
+  ObservableEntry e;
+  e.name = "velocity_correlation";
+  e.kind = ObservableKind::one_time;
+  e.summary =
+      "pair correlation g(r) and the velocity correlations along and across the separation, m <c_i.c_j>/T, over "
+      "distance bins out to L/2 (mesh pair pass, [sampling.structure])";
+  e.series = [](const config::RunConfig& c) {
+    const DistanceBins b = distance_bins(c.system.box_edges(), static_cast<std::size_t>(c.sampling.structure.mesh));
+    return std::vector<SeriesSpec>{SeriesSpec{
+        "velocity_correlation",
+        {b.count, velocity_correlation_values},
+        "over ordered pairs i != j binned by the distance of their mesh cells (constants r, bin_edges): g(r), "
+        "C_par/T = m <(c_i.rhat)(c_j.rhat)>/T and C_perp/T = m <c_i.c_j - (c_i.rhat)(c_j.rhat)>/((d-1) T), "
+        "c = v - V",
+        "1",
+        "bins [r], then g, C_par / T, C_perp / T",
+        {{"r", b.centres()}, {"bin_edges", b.edges()}}}};
+  };
+  e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
+    require_dimension(s, 2, "velocity_correlation");
+    return std::make_unique<VelocityCorrelationRecorder<2>>(
+        s.clock, s.points, s.config->system.box_edges(), static_cast<std::size_t>(s.config->sampling.structure.mesh));
+  };
+  e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
+    require_dimension(s, 3, "velocity_correlation");
+    return std::make_unique<VelocityCorrelationRecorder<3>>(
+        s.clock, s.points, s.config->system.box_edges(), static_cast<std::size_t>(s.config->sampling.structure.mesh));
+  };
+  return e;
+}
+
+ObservableEntry transverse_correlation() {
+  ObservableEntry e;
+  e.name = "transverse_correlation";
+  e.kind = ObservableKind::two_time;
+  e.summary =
+      "transverse current correlation F_perp(k; w, w + lag) of the smallest |k| shells (the shells of "
+      "observables/structure_factor, sampling.structure.two_time_shells of them), and F_perp / F_perp(k; w, w)";
+  e.series = [](const config::RunConfig& c) {
+    const WaveShells w = make_wave_shells(c);
+    const std::size_t shells =
+        std::min(static_cast<std::size_t>(c.sampling.structure.two_time_shells), w.exact_shells());
+    return std::vector<SeriesSpec>{
+        SeriesSpec{"transverse_correlation",
+                   {shells},
+                   "F_perp(k; w, w + lag) = Re <j_perp_k(w) . conj(j_perp_k(w + lag))> / ((d-1) N) over the vectors "
+                   "of each of the smallest shells of observables/structure_factor",
+                   "length^2 / time^2",
+                   "shells, the first of observables/structure_factor",
+                   {}},
+        SeriesSpec{"transverse_correlation_normalised",
+                   {shells},
+                   "F_perp(k; w, w + lag) / F_perp(k; w, w), per realisation, then averaged",
+                   "1",
+                   "shells, the first of observables/structure_factor",
+                   {}}};
+  };
+  e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
+    require_dimension(s, 2, "transverse_correlation");
+    return std::make_unique<TransverseCorrelationRecorder<2>>(
+        s.clock, s.waiting, s.lags, make_wave_shells(*s.config),
+        static_cast<std::size_t>(s.config->sampling.structure.two_time_shells));
+  };
+  e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
+    require_dimension(s, 3, "transverse_correlation");
+    return std::make_unique<TransverseCorrelationRecorder<3>>(
+        s.clock, s.waiting, s.lags, make_wave_shells(*s.config),
+        static_cast<std::size_t>(s.config->sampling.structure.two_time_shells));
+  };
+  return e;
+}
+
 // One line per observable. The order of the one-time and two-time names is that of the
 // configuration reference (docs/config.md).
 std::vector<ObservableEntry> build_registry() {
@@ -130,6 +249,8 @@ std::vector<ObservableEntry> build_registry() {
       "pressure over the interval since the previous sample: kinetic n <T> plus collisional virial / (d V dt) "
       "(the first: since production began; NaN when no time elapsed)",
       "mass / (length^(d-2) time^2), the last 1", {4}, "p, kinetic part n <T>, collisional part, Z = p / (n <T>)"));
+  r.push_back(structure_factor());
+  r.push_back(velocity_correlation());
   r.push_back(two_time<VelocityAutocorrelationRecorder>(
       "velocity_autocorrelation",
       "velocity autocorrelation C(w, w + lag) = (1/N) sum_i c_i(w) . c_i(w + lag), centre-of-mass frame, and "
@@ -156,6 +277,7 @@ std::vector<ObservableEntry> build_registry() {
                   "length^2",
                   "",
                   {}}}));
+  r.push_back(transverse_correlation());
   r.push_back(velocity_histogram());
   return r;
 }
@@ -207,9 +329,13 @@ const char* observable_reference_marker() {
 }
 
 std::string observable_reference_markdown() {
-  // Shapes and names with the default configuration (histograms: 100 bins, both kinds, scaled).
-  const config::RunConfig defaults{};
+  // Shapes and names with the default configuration (histograms: 100 bins, both kinds, scaled); the
+  // shapes that depend on the box are those of N = 10^4 at n = 0.02 in 3D.
+  config::RunConfig defaults{};
+  defaults.system.N = 10000;
+  defaults.system.n = 0.02;
   std::string out = std::string(observable_reference_marker()) + "\n\n";
+  out += "Shapes that depend on the box are given for N = 10^4 at n = 0.02 in 3D.\n\n";
   out += "| observable | kind | series | value per sample | units | meaning |\n";
   out += "| --- | --- | --- | --- | --- | --- |\n";
   for (const auto& e : observable_registry())

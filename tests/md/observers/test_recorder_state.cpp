@@ -38,7 +38,11 @@ std::vector<std::unique_ptr<Recorder<D>>> all_recorders(const config::RunConfig&
 
 template <int D>
 void check_round_trip() {
-  const config::RunConfig c{};
+  config::RunConfig c{};
+  c.system.d = D;  // the box of the engine below, for the velocity-field observables
+  c.system.N = 300;
+  c.system.n = 0.05;
+  c.sampling.structure.mesh = 8;
   const auto init = make_initial_state<D>(300, 0.05, Placement::random, 1.0, 21);
   Engine<D, ConstantRestitution> whole(init, ConstantRestitution(0.9));
   auto a = all_recorders<D>(c);

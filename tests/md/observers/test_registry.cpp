@@ -24,7 +24,8 @@ TEST(ObservableRegistry, SuppliesTheConfigurationsNames) {
 }
 
 template <int D>
-void check_shapes(const ObservableEntry& e, const config::RunConfig& c) {
+void check_shapes(const ObservableEntry& e, config::RunConfig c) {
+  c.system.d = D;  // the velocity-field observables take their wave vectors from the box
   RecorderSetup s;
   s.config = &c;
   s.points = {0.0, 1.0, 2.0};
@@ -49,6 +50,9 @@ TEST(ObservableRegistry, EveryEntryMatchesItsDeclaredSeries) {
   config::RunConfig c;
   c.sampling.histogram.bins = 7;
   c.sampling.histogram.kinds = {"speed"};
+  c.system.N = 300;
+  c.system.n = 0.05;
+  c.sampling.structure.mesh = 8;
   for (const auto& e : observable_registry()) {
     ASSERT_TRUE(e.series && e.make2 && e.make3) << e.name;
     check_shapes<2>(e, c);

@@ -1,0 +1,45 @@
+#pragma once
+// The wave vectors of the velocity-field observables, grouped into shells of |k|.
+//
+// The box's reciprocal lattice is k = 2 pi (n_1/L_1, ..., n_d/L_d), n integer. Since
+// rho_{-k} = conj(rho_k) (and likewise the current), only one of each pair +-k is kept: the one
+// whose first non-zero n_a is positive. Two kinds of shells, in increasing |k|:
+//  - exact shells: every lattice vector with |k| <= exact_k 2 pi / L_max, one shell per distinct
+//    |k| (relative tolerance 1e-9), so the smallest shells are the pure lattice modes that
+//    hydrodynamics predicts;
+//  - sparse shells: log-spaced targets from there to k_max 2 pi / sigma, each holding the lattice
+//    vectors m u along the axes and the face and body diagonals u (4 directions in 2D, 13 in 3D)
+//    whose |k| is nearest the target. A shell's |k| is the mean over its vectors.
+// Shells depend on the configuration only (the box edges), so a run's result layout and its
+// recorders agree on them.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "md/config/config.hpp"
+
+namespace haff::md {
+
+struct WaveShells {
+  int d = 3;
+  std::vector<std::int32_t> n;       // d integers per wave vector, shell by shell
+  std::vector<std::size_t> first;    // shell s holds vectors [first[s], first[s + 1]); size shells + 1
+  std::vector<double> k;             // mean |k| of each shell
+  std::vector<double> count;         // vectors per shell
+  std::size_t exact_vectors = 0;     // vectors [0, exact_vectors) are the exact shells'
+  std::int32_t largest_exact_n = 0;  // max |n_a| over the exact vectors
+
+  [[nodiscard]] std::size_t shells() const { return k.size(); }
+  [[nodiscard]] std::size_t vectors() const { return n.size() / static_cast<std::size_t>(d); }
+  // The shells whose vectors all are exact: the first `exact_shells()` ones.
+  [[nodiscard]] std::size_t exact_shells() const;
+};
+
+// The shells for a box of edges `edges` (d of them) and particle diameter sigma; throws
+// std::invalid_argument when no lattice vector lies within exact_k.
+WaveShells make_wave_shells(const std::vector<double>& edges, double sigma, const config::StructureConfig& c);
+// The shells of a run configuration.
+WaveShells make_wave_shells(const config::RunConfig& c);
+
+}  // namespace haff::md
