@@ -63,6 +63,16 @@ bool has_two_time(const md::io::EnsembleResults& results, std::string_view name)
   return find_two_time(results, name) != nullptr;
 }
 
+std::vector<double> one_time_constant(const md::io::EnsembleResults& results, std::string_view name,
+                                      std::string_view constant) {
+  const auto* s = find_one_time(results, name);
+  if (!s)
+    throw MissingData(fmt::format("the results have no one-time series '{}' (add it to sampling.observables)", name));
+  for (const auto& [key, values] : s->constants)
+    if (key == constant) return values;
+  throw MissingData(fmt::format("series '{}' has no constant '{}'", name, constant));
+}
+
 Curves one_time(const md::io::EnsembleResults& results, std::string_view name, std::size_t component) {
   const auto* s = find_one_time(results, name);
   if (!s)

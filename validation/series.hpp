@@ -31,6 +31,11 @@ inline constexpr std::string_view speed_histogram = "velocity_histogram/speed";
 inline constexpr std::string_view bin_edges = "bin_edges";
 inline constexpr std::string_view vacf = "velocity_autocorrelation";                        // C(w, w + lag)
 inline constexpr std::string_view vacf_normalised = "velocity_autocorrelation_normalised";  // C/C(w, w) per realisation
+// [shells][S, S_par, S_perp, m S_par/T, m S_perp/T], constants k (mean |k| per shell), vectors.
+inline constexpr std::string_view structure_factor = "structure_factor";
+inline constexpr std::size_t structure_values = 5;
+inline constexpr std::size_t structure_S = 0, structure_S_par_over_T = 3, structure_S_perp_over_T = 4;
+inline constexpr std::string_view structure_k = "k";
 }  // namespace series
 
 // A series the configuration did not ask for or the simulation did not produce.
@@ -62,6 +67,9 @@ struct Curves {
 // when `component` is outside the value shape.
 Curves one_time(const md::io::EnsembleResults& results, std::string_view name, std::size_t component = 0);
 bool has_one_time(const md::io::EnsembleResults& results, std::string_view name);
+// A constant array of a one-time series (e.g. bin_edges, k); throws MissingData when absent.
+std::vector<double> one_time_constant(const md::io::EnsembleResults& results, std::string_view name,
+                                      std::string_view constant);
 
 // A scalar two-time function C(w, w + lag), per realisation.
 struct TwoTimeCurves {

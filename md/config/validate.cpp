@@ -279,6 +279,18 @@ class Checks {
             "system.solver = \"dsmc\" does not have: remove it, or set dsmc.track_positions = true to integrate "
             "the free flights between collisions",
             {"sampling.two_time"});
+    for (const auto& name : c_.sampling.observables)
+      if ((name == "structure_factor" || name == "velocity_correlation") && clean({"sampling.observables"}))
+        error(fmt::format("sampling.observables: the observable \"{}\" needs particle positions, which system.solver "
+                          "= \"dsmc\" does not have: remove it, or set dsmc.track_positions = true",
+                          name),
+              {"sampling.observables"});
+    for (const auto& name : c_.sampling.two_time)
+      if (name == "transverse_correlation" && clean({"sampling.two_time"}))
+        error(
+            "sampling.two_time: the observable \"transverse_correlation\" needs particle positions, which "
+            "system.solver = \"dsmc\" does not have: remove it, or set dsmc.track_positions = true",
+            {"sampling.two_time"});
     if (!c_.output.snapshots.empty() && clean({"output.snapshots"}))
       error(
           "output.snapshots: particle snapshots store positions, which system.solver = \"dsmc\" does not have: "

@@ -1,6 +1,6 @@
 haff_add_gtest(haff-test-theory
   SOURCES test_statics.cpp test_sonine.cpp test_haff_law.cpp test_temperature_ode.cpp test_steady_state.cpp
-          test_vacf.cpp test_transport.cpp test_stability.cpp test_second_sonine.cpp
+          test_vacf.cpp test_transport.cpp test_stability.cpp test_second_sonine.cpp test_structure.cpp
   LIBS haff::theory GSL::gsl Eigen3::Eigen)
 
 # `haff theory` end to end: the JSON keys other tools rely on, array lengths and errors.
@@ -32,6 +32,10 @@ haff_theory_cli_test(stability_json
   ARGS theory stability --r 0.8 --n 0.02 --L 292.4 --json
   NUMBERS L_c_shear L_c_heat k_c_shear box.shear_growth_rate_per_collision
   EQUALS box.shear_unstable=ON unstable=ON)
+haff_theory_cli_test(structure_json
+  ARGS theory structure --d 3 --n 0.02 --r 0.8 --A 0.001 --N 500000 --json
+  NUMBERS xi_perp xi_par k_min cooling.rate_per_collision
+  ARRAYS k=24 S=24 S_par=24 S_perp=24)
 haff_theory_cli_test(stability_stable_box
   ARGS theory stability --r 0.95 --n 0.02 --L 292.4 --json
   EQUALS unstable=OFF)

@@ -7,4 +7,5 @@ target_sources(haff_validation PRIVATE
   vacf.cpp
   heated.cpp
   instability.cpp
+  structure.cpp
 )

@@ -25,5 +25,8 @@ void temperature_curve(const CheckContext&, Params&, CheckOutput&);
 // instability.cpp
 void box_stability(const CheckContext&, Params&, CheckOutput&);
 void haff_breakdown(const CheckContext&, Params&, CheckOutput&);
+// structure.cpp
+void velocity_structure(const CheckContext&, Params&, CheckOutput&);
+void cooling_structure(const CheckContext&, Params&, CheckOutput&);
 
 }  // namespace haff::validation::checks

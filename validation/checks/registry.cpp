@@ -87,6 +87,16 @@ const std::vector<CheckKind>& check_kinds() {
        "onset, final excess and growth rate of T/T_base - 1 (deviations), next to the shear growth rate",
        {"baseline", "early_from", "early_to", "k_onset", "approximation", "growth_max_excess"},
        haff_breakdown},
+      {"velocity_structure",
+       "S, m S_par/T or m S_perp/T per |k| shell",
+       "time average per shell over a tau window; linear fluctuating hydrodynamics of the heated gas (1 when elastic)",
+       {"quantity", "shells", "tau_from", "tau_to", "approximation"},
+       velocity_structure},
+      {"cooling_structure",
+       "m S_perp/T(tau) per |k| shell in free cooling",
+       "ensemble mean at chosen tau; the shear mode of the cooling state with internal noise",
+       {"shells", "taus", "approximation"},
+       cooling_structure},
   };
   return kinds;
 }

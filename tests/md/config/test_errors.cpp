@@ -40,6 +40,16 @@ TEST(ConfigErrors, UnknownSectionIsNamed) {
   expect_single_error({"verbose=true"}, "unknown section \"verbose\"");
 }
 
+TEST(ConfigErrors, VelocityFieldObservablesNeedPositions) {
+  expect_single_error({"system.solver=\"dsmc\"", "sampling.observables=[\"temperature\", \"structure_factor\"]"},
+                      "sampling.observables: the observable \"structure_factor\" needs particle positions");
+  expect_single_error({"system.solver=\"dsmc\"", "sampling.two_time=[\"transverse_correlation\"]"},
+                      "sampling.two_time: the observable \"transverse_correlation\" needs particle positions");
+  EXPECT_TRUE(errors_of(minimal_toml, {"system.solver=\"dsmc\"", "dsmc.track_positions=true",
+                                       "sampling.observables=[\"velocity_correlation\"]"})
+                  .empty());
+}
+
 TEST(ConfigErrors, WrongTypeNamesKeyExpectedAndActualType) {
   expect_single_error({"production.r=\"0.9\""},
                       "production.r = \"0.9\" has the wrong type: expected a float, got a string (--set)");
