@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "md/common/enumerations.hpp"
+#include "md/observers/wave_shells.hpp"
 
 namespace haff::md::config {
 
@@ -111,6 +112,10 @@ struct HistogramConfig {
   bool operator==(const HistogramConfig&) const = default;
 };
 
+// The velocity-field observables (structure_factor, velocity_correlation, transverse_correlation):
+// which wave vectors and which real-space mesh (md/observers/wave_shells.hpp).
+using StructureConfig = md::StructureOptions;
+
 // DSMC only (system.solver = "dsmc").
 struct DsmcConfig {
   DsmcKernel kernel = DsmcKernel::hard_sphere;
@@ -135,6 +140,7 @@ struct SamplingConfig {
   GridConfig t{};
   GridConfig lag{GridSpacing::log, 0.1, std::nullopt, 50, {}, true};
   HistogramConfig histogram{};
+  StructureConfig structure{};
   bool operator==(const SamplingConfig&) const = default;
 };
 

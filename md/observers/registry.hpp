@@ -19,6 +19,7 @@
 
 #include "md/observers/recorder.hpp"
 #include "md/observers/velocity_histogram.hpp"
+#include "md/observers/wave_shells.hpp"
 
 namespace haff::md {
 
@@ -42,6 +43,9 @@ struct SeriesSpec {
 // fills it from the configuration, md/run/plan.hpp: observers know no configuration keys).
 struct RecorderOptions {
   HistogramShape histogram;
+  std::vector<double> box_edges;  // the box (system.d of them); the velocity-field recorders' lattice
+  double sigma = 1.0;
+  StructureOptions structure;
 };
 
 // What a factory needs: the options and where to sample.

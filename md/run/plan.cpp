@@ -18,6 +18,9 @@ RecorderOptions recorder_options(const config::RunConfig& c) {
   o.histogram.scaled = h.scaled;
   o.histogram.components = std::find(h.kinds.begin(), h.kinds.end(), "component") != h.kinds.end();
   o.histogram.speeds = std::find(h.kinds.begin(), h.kinds.end(), "speed") != h.kinds.end();
+  if (c.system.N > 0 && (c.system.n || c.system.box)) o.box_edges = c.system.box_edges();
+  o.sigma = c.system.sigma;
+  o.structure = c.sampling.structure;
   return o;
 }
 
