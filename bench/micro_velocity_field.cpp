@@ -10,11 +10,11 @@
 #include <random>
 #include <vector>
 
+#include "md/common/view.hpp"
 #include "md/config/config.hpp"
 #include "md/observers/structure_factor.hpp"
 #include "md/observers/velocity_correlation.hpp"
 #include "md/observers/wave_shells.hpp"
-#include "md/common/view.hpp"
 
 namespace {
 

@@ -10,9 +10,9 @@
 
 #include <Eigen/Dense>
 
-#include "theory/preconditions.hpp"
 #include "theory/collision_frequency.hpp"
 #include "theory/cooling.hpp"
+#include "theory/preconditions.hpp"
 #include "theory/stability.hpp"
 #include "theory/steady_state.hpp"
 #include "theory/transport.hpp"

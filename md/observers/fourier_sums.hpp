@@ -22,9 +22,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "md/observers/wave_shells.hpp"
 #include "md/common/vec.hpp"
 #include "md/common/view.hpp"
+#include "md/observers/wave_shells.hpp"
 
 namespace haff::md {
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "md/common/box.hpp"
 #include "md/observers/clock_readings.hpp"
 #include "md/observers/collision_rate.hpp"
 #include "md/observers/granular_temperature.hpp"
@@ -17,7 +18,6 @@
 #include "md/observers/velocity_correlation.hpp"
 #include "md/observers/velocity_histogram.hpp"
 #include "md/observers/velocity_moments.hpp"
-#include "md/common/box.hpp"
 #include "md/observers/wave_shells.hpp"
 
 namespace haff::md {
@@ -133,11 +133,13 @@ ObservableEntry structure_factor() {
   };
   e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
     require_dimension(s, 2, "structure_factor");
-    return std::make_unique<StructureFactorRecorder<2>>(s.clock, s.points, make_wave_shells(s.options.box_edges, s.options.sigma, s.options.structure));
+    return std::make_unique<StructureFactorRecorder<2>>(
+        s.clock, s.points, make_wave_shells(s.options.box_edges, s.options.sigma, s.options.structure));
   };
   e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
     require_dimension(s, 3, "structure_factor");
-    return std::make_unique<StructureFactorRecorder<3>>(s.clock, s.points, make_wave_shells(s.options.box_edges, s.options.sigma, s.options.structure));
+    return std::make_unique<StructureFactorRecorder<3>>(
+        s.clock, s.points, make_wave_shells(s.options.box_edges, s.options.sigma, s.options.structure));
   };
   return e;
 }
@@ -163,13 +165,13 @@ ObservableEntry velocity_correlation() {
   };
   e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
     require_dimension(s, 2, "velocity_correlation");
-    return std::make_unique<VelocityCorrelationRecorder<2>>(
-        s.clock, s.points, s.options.box_edges, static_cast<std::size_t>(s.options.structure.mesh));
+    return std::make_unique<VelocityCorrelationRecorder<2>>(s.clock, s.points, s.options.box_edges,
+                                                            static_cast<std::size_t>(s.options.structure.mesh));
   };
   e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
     require_dimension(s, 3, "velocity_correlation");
-    return std::make_unique<VelocityCorrelationRecorder<3>>(
-        s.clock, s.points, s.options.box_edges, static_cast<std::size_t>(s.options.structure.mesh));
+    return std::make_unique<VelocityCorrelationRecorder<3>>(s.clock, s.points, s.options.box_edges,
+                                                            static_cast<std::size_t>(s.options.structure.mesh));
   };
   return e;
 }
@@ -183,8 +185,7 @@ ObservableEntry transverse_correlation() {
       "observables/structure_factor, sampling.structure.two_time_shells of them), and F_perp / F_perp(k; w, w)";
   e.series = [](const RecorderOptions& o) {
     const WaveShells w = make_wave_shells(o.box_edges, o.sigma, o.structure);
-    const std::size_t shells =
-        std::min(static_cast<std::size_t>(o.structure.two_time_shells), w.exact_shells());
+    const std::size_t shells = std::min(static_cast<std::size_t>(o.structure.two_time_shells), w.exact_shells());
     return std::vector<SeriesSpec>{
         SeriesSpec{"transverse_correlation",
                    {shells},

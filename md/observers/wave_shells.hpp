@@ -29,7 +29,6 @@ struct StructureOptions {
   bool operator==(const StructureOptions&) const = default;
 };
 
-
 struct WaveShells {
   int d = 3;
   std::vector<std::int32_t> n;       // d integers per wave vector, shell by shell
