@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "md/common/view.hpp"
+#include "md/edmd/particles.hpp"
 #include "md/config/config.hpp"
 #include "md/observers/structure_factor.hpp"
 #include "md/observers/velocity_correlation.hpp"
@@ -38,7 +39,7 @@ struct Gas {
     }
   }
   [[nodiscard]] View<3> view() const {
-    return View<3>(blocks.data(), nullptr, blocks.size(), box, 1.0, 1.0, 0.0, counters);
+    return View<3>(block_arrays<3>(blocks.data(), nullptr), blocks.size(), box, 1.0, 1.0, 0.0, counters);
   }
   [[nodiscard]] std::vector<double> edges() const { return {box.edge[0], box.edge[1], box.edge[2]}; }
 };

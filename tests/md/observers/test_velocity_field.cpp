@@ -18,8 +18,8 @@ namespace {
 
 using testing::FakeState;
 
-config::StructureConfig exact_only(double exact_k) {
-  config::StructureConfig c;
+StructureOptions exact_only(double exact_k) {
+  StructureOptions c;
   c.exact_k = exact_k;
   c.sparse_shells = 0;
   return c;
@@ -38,7 +38,7 @@ TEST(WaveShells, CubeHasTheLatticeShellsWithHalfTheirVectors) {
 }
 
 TEST(WaveShells, SparseShellsClimbToKMaxAlongTheDiagonals) {
-  config::StructureConfig c = exact_only(2.0);
+  StructureOptions c = exact_only(2.0);
   c.sparse_shells = 4;
   c.k_max = 1.0;
   const WaveShells w = make_wave_shells({20.0, 20.0, 20.0}, 1.0, c);
@@ -178,7 +178,7 @@ TEST(StructureFactor, SparseShellsAgreeWithTheTabulatedRouteAtTheSameVector) {
   // exact_k = 1.5 reaches it along the axes.
   const FakeState<3> s = uncorrelated_gas<3>(500, 10.0, 5u);
   const WaveShells tab = make_wave_shells({10.0, 10.0, 10.0}, 1.0, exact_only(3.0));
-  config::StructureConfig c = exact_only(1.5);
+  StructureOptions c = exact_only(1.5);
   c.sparse_shells = 1;
   c.k_max = 2.0 / 10.0;  // 2 pi 2 / L
   const WaveShells sparse = make_wave_shells({10.0, 10.0, 10.0}, 1.0, c);
