@@ -196,7 +196,12 @@ md::io::EnsembleResults synthesise(const md::config::RunConfig& c, const Synthet
     s.attributes.emplace_back("description", "synthetic: drawn around the kinetic theory, not simulated");
     return s;
   };
+  // The velocity-field observables are not drawn: their checks find no series and are skipped.
+  const auto field = [](const std::string& name) {
+    return name == "structure_factor" || name == "velocity_correlation" || name == "transverse_correlation";
+  };
   for (const auto& name : c.sampling.observables) {
+    if (field(name)) continue;
     std::vector<std::size_t> shape;
     if (name == series::velocity_moments) shape = {3};
     if (name == series::pressure) shape = {4};
@@ -220,6 +225,7 @@ md::io::EnsembleResults synthesise(const md::config::RunConfig& c, const Synthet
     }
   if (!c.sampling.tau_w.empty())
     for (const auto& name : c.sampling.two_time) {
+      if (field(name)) continue;
       if (name != series::vacf)
         throw std::invalid_argument(fmt::format("synthetic results: two-time series {} is not synthesised", name));
       for (const auto* suffix : {"", "_normalised"}) {

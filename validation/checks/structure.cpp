@@ -2,6 +2,7 @@
 // linear fluctuating hydrodynamics (theory/structure.hpp), and their growth in free cooling from
 // the shear mode.
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -38,11 +39,34 @@ std::vector<std::size_t> shells_param(Params& p, std::size_t available) {
   return out;
 }
 
+// Synthetic results (validation/synthetic.cpp) draw no velocity field: a structure check on them is
+// skipped, not failed. True when it was.
+bool skipped_without_field(const CheckContext& ctx, CheckOutput& out) {
+  const bool synthetic = std::any_of(ctx.results.observables.begin(), ctx.results.observables.end(), [](const auto& s) {
+    return std::any_of(s.attributes.begin(), s.attributes.end(),
+                       [](const auto& a) { return a.first == "description" && a.second.rfind("synthetic:", 0) == 0; });
+  });
+  const bool has_field = std::any_of(ctx.results.observables.begin(), ctx.results.observables.end(),
+                                     [](const auto& s) { return s.name == series::structure_factor; });
+  if (!synthetic || has_field) return false;
+  out.checks.push_back(skipped_check(ctx.name(), ctx.variant.name, std::string(series::structure_factor),
+                                     "synthetic results carry no velocity field"));
+  return true;
+}
+
 }  // namespace
 
 // The time average of S, m S_par/T or m S_perp/T at chosen shells in a steady state, one check
 // per shell, against the heated gas's fluctuating hydrodynamics (elastic: exactly 1, or S_eq).
 void velocity_structure(const CheckContext& ctx, Params& p, CheckOutput& out) {
+  if (skipped_without_field(ctx, out)) {
+    // The parameters are read all the same, so that a misspelt one is still reported.
+    (void)quantity_param(p);
+    (void)shells_param(p, std::numeric_limits<std::size_t>::max());
+    (void)window(p, "tau", p.number("tau_from", 0.0), tau_end(ctx.config));
+    (void)p.text("approximation", "linear");
+    return;
+  }
   const TheoryInputs in = theory_inputs(ctx.config);
   if (in.r < 1.0 && !in.heated())
     throw std::invalid_argument("velocity_structure applies to steady states (elastic, or heated with r < 1)");
@@ -95,6 +119,12 @@ void velocity_structure(const CheckContext& ctx, Params& p, CheckOutput& out) {
 // Free cooling below L_c: the ensemble mean m S_perp/T at chosen tau for one shell against the
 // shear mode's X(tau) = X_inf + (1 - X_inf) exp(2 lambda_perp tau / c), one check per tau.
 void cooling_structure(const CheckContext& ctx, Params& p, CheckOutput& out) {
+  if (skipped_without_field(ctx, out)) {
+    (void)shells_param(p, std::numeric_limits<std::size_t>::max());
+    (void)p.numbers("taus");
+    (void)p.text("approximation", "linear");
+    return;
+  }
   const TheoryInputs in = theory_inputs(ctx.config);
   if (in.heated() || in.r >= 1.0) throw std::invalid_argument("cooling_structure applies to free cooling (r < 1)");
   const auto k = one_time_constant(ctx.results, series::structure_factor, series::structure_k);
