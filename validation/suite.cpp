@@ -247,7 +247,7 @@ SuiteResult run_suite(const std::vector<Scenario>& scenarios, const Simulator& s
             }
           }
           for (const auto& spec : scenario.checks) {
-            CheckContext ctx{scenario, variant, *config, *results, spec};
+            CheckContext ctx{scenario, variant, *config, *results, spec, simulator.synthetic};
             CheckOutput out = run_check(ctx);
             for (auto& c : out.checks) {
               v.checks.push_back(result.checks.size());

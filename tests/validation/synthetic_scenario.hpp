@@ -28,7 +28,7 @@ inline std::vector<Check> run_checks(const SyntheticRun& s, const SyntheticOptio
   const auto results = synthesise(s.config, o);
   std::vector<Check> out;
   for (const auto& spec : s.scenario.checks) {
-    CheckContext ctx{s.scenario, s.variant, s.config, results, spec};
+    CheckContext ctx{s.scenario, s.variant, s.config, results, spec, true};
     auto produced = run_check(ctx);
     for (auto& c : produced.checks) out.push_back(std::move(c));
   }

@@ -59,6 +59,9 @@ struct CheckContext {
   const md::config::RunConfig& config;
   const md::io::EnsembleResults& results;
   const CheckSpec& spec;
+  // The results were drawn around the theory (validation/synthetic.cpp), not simulated: a check
+  // of an observable the synthetic draw does not make is skipped.
+  bool synthetic = false;
   // The check's name: "<variant>/<id>" or "<variant>/<id>/<suffix>".
   [[nodiscard]] std::string name(const std::string& suffix = "") const;
 };

@@ -2,8 +2,8 @@
 // linear fluctuating hydrodynamics (theory/structure.hpp), and their growth in free cooling from
 // the shear mode.
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -42,13 +42,9 @@ std::vector<std::size_t> shells_param(Params& p, std::size_t available) {
 // Synthetic results (validation/synthetic.cpp) draw no velocity field: a structure check on them is
 // skipped, not failed. True when it was.
 bool skipped_without_field(const CheckContext& ctx, CheckOutput& out) {
-  const bool synthetic = std::any_of(ctx.results.observables.begin(), ctx.results.observables.end(), [](const auto& s) {
-    return std::any_of(s.attributes.begin(), s.attributes.end(),
-                       [](const auto& a) { return a.first == "description" && a.second.rfind("synthetic:", 0) == 0; });
-  });
   const bool has_field = std::any_of(ctx.results.observables.begin(), ctx.results.observables.end(),
                                      [](const auto& s) { return s.name == series::structure_factor; });
-  if (!synthetic || has_field) return false;
+  if (!ctx.synthetic || has_field) return false;
   out.checks.push_back(skipped_check(ctx.name(), ctx.variant.name, std::string(series::structure_factor),
                                      "synthetic results carry no velocity field"));
   return true;
