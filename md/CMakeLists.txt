@@ -30,7 +30,7 @@ target_link_libraries(haff_md_io
 add_library(haff_md_run)
 add_library(haff::md_run ALIAS haff_md_run)
 target_link_libraries(haff_md_run
-  PUBLIC haff_md_io
+  PUBLIC haff_md_io nlohmann_json::nlohmann_json
   PRIVATE haff::build_flags)
 
 add_library(haff_md INTERFACE)

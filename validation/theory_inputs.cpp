@@ -21,7 +21,7 @@ TheoryInputs theory_inputs(const md::config::RunConfig& c) {
   in.N = c.system.N;
   in.T0 = c.initial.T0;
   in.box = c.system.box_edges();
-  if (c.thermostat.kind != md::config::ThermostatKind::none) {
+  if (c.thermostat.kind != md::config::ThermostatKind::named("none")) {
     // Both noise distributions have variance 1/12 per component (docs/config.md, thermostat.noise).
     in.heating = theory::WhiteNoiseHeating{c.thermostat.A, theory::uniform_kick_variance, c.system.N};
     in.state = GasState::white_noise;

@@ -24,6 +24,7 @@
 #include "md/run/checkpoint.hpp"
 #include "md/run/engine_types.hpp"
 #include "md/run/ensemble.hpp"
+#include "md/run/job.hpp"
 #include "md/run/memory_estimate.hpp"
 #include "md/run/output.hpp"
 #include "md/stats/parallel.hpp"
@@ -74,60 +75,6 @@ std::uint64_t peak_rss_bytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024u;  // Linux reports kilobytes
-}
-
-std::string duration_text(double s) {
-  if (!(s >= 0.0) || !std::isfinite(s)) return "?";
-  const auto total = static_cast<long long>(std::llround(s));
-  if (total < 60) return fmt::format("{}s", total);
-  if (total < 3600) return fmt::format("{}m {:02}s", total / 60, total % 60);
-  return fmt::format("{}h {:02}m", total / 3600, (total % 3600) / 60);
-}
-
-std::string progress_line(const md::config::RunConfig& c, const md::run::EnsembleProgress& p) {
-  std::string where;
-  if (!p.running.empty()) {
-    const auto& r = p.running.front();
-    const bool eq = r.phase == md::run::Phase::equilibration;
-    std::string clock;
-    if (eq)
-      clock = fmt::format("tau {:.4g}/{:.4g}", r.tau, c.equilibration.tau);
-    else if (c.production.tau_max)
-      clock = fmt::format("tau {:.4g}/{:.4g}", r.tau, *c.production.tau_max);
-    else if (c.production.t_max)
-      clock = fmt::format("t {:.4g}/{:.4g}", r.time, *c.production.t_max);
-    else
-      clock = fmt::format("tau {:.4g}", r.tau);
-    where = fmt::format("{} realisation {}{}  {}  T {:.4g}  ", md::run::name(r.phase), r.realisation,
-                        p.running.size() > 1 ? fmt::format(" (+{} running)", p.running.size() - 1) : "", clock,
-                        r.temperature);
-  }
-  return fmt::format("haff run: {}{}/{} done  {:.3g} collisions/s  {:.0f}%  ETA {}{}", where, p.finished,
-                     p.realisations, p.collisions_per_s, 100.0 * p.fraction, duration_text(p.eta_s),
-                     p.checkpoint_written ? "  (checkpoint written)" : "");
-}
-
-// The output could not be written (a full disk, a lost file system): the finished realisations
-// go to the checkpoint, so that `--resume` writes the output without simulating again. If that
-// fails too, the previous checkpoint (if any) is still in place: it is replaced only by a complete one.
-void keep_finished_work(const md::config::RunConfig& config, const md::run::EnsembleRun& run,
-                        const md::run::RunOptions& ro, const std::vector<std::int64_t>& assigned,
-                        const std::filesystem::path& checkpoint_file) {
-  try {
-    md::run::write_checkpoint(checkpoint_file, md::run::checkpoint_of(config, run, ro, assigned));
-    std::cerr << fmt::format(
-        "haff run: the finished realisations are kept in the checkpoint {}; once the output can be written, "
-        "continue with: haff run --resume {}\n",
-        checkpoint_file.string(), checkpoint_file.string());
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    const bool previous = std::filesystem::exists(checkpoint_file, ec);
-    std::cerr << "haff run: the checkpoint could not be written either: " << e.what()
-              << (previous ? fmt::format("; the previous checkpoint {} is kept: free space and continue with: haff run "
-                                         "--resume {}\n",
-                                         checkpoint_file.string(), checkpoint_file.string())
-                           : std::string("\n"));
-  }
 }
 
 // A signal before the ensemble started: nothing was simulated, nothing is written.
@@ -208,30 +155,16 @@ int run_simulation(const std::optional<md::config::RunConfig>& given, const Simu
   const std::filesystem::path checkpoint_base = *config.checkpoint.path;
   const auto checkpoint_file = md::run::checkpoint_path_for_rank(checkpoint_base, ranks.rank(), ranks.size());
   // The files this run writes: writable, and not written by another run at the same time. The lock
-  // is held to the end; stray temporaries of killed runs of these paths are removed under it.
-  std::optional<md::io::FileLock> output_lock, checkpoint_lock;
+  // is held to the end.
+  std::optional<md::run::RunFiles> files;
   try {
-    if (root) {
-      md::io::check_file_path(config.output.path, "output.path");
-      output_lock.emplace(config.output.path, "output.path");
-      md::io::remove_stray_partials(config.output.path);
-    }
-    md::io::check_file_path(checkpoint_file, "checkpoint.path");
-    checkpoint_lock.emplace(checkpoint_file, "checkpoint.path");
-    md::io::remove_stray_partials(checkpoint_file);
+    files.emplace(config, checkpoint_file, root, force, o.resume.has_value());
+  } catch (const md::run::RunFileExists& e) {
+    return fail(e.what(), 1);
   } catch (const std::exception& e) {
     std::cerr << "haff run: " << e.what() << '\n';
     return 1;
   }
-  if (std::filesystem::exists(config.output.path) && !force)
-    return fail(fmt::format("output.path {} exists: pass --force to replace it, or choose another file with -o",
-                            config.output.path),
-                1);
-  if (!o.resume && std::filesystem::exists(checkpoint_file) && !force)
-    return fail(fmt::format("checkpoint.path {} exists, left by an interrupted run: continue it with `haff run "
-                            "--resume {}`, or pass --force to start afresh (it is then replaced)",
-                            checkpoint_file.string(), checkpoint_base.string()),
-                1);
 
   md::run::RunOptions ro;
   ro.interrupt = &interrupt_requested;
@@ -249,7 +182,9 @@ int run_simulation(const std::optional<md::config::RunConfig>& given, const Simu
   else
     ro.realisations = assigned;
   if (!o.quiet && root)
-    ro.progress = [&config](const md::run::EnsembleProgress& p) { std::cerr << progress_line(config, p) << '\n'; };
+    ro.progress = [&config](const md::run::EnsembleProgress& p) {
+      std::cerr << "haff run: " << md::run::progress_text(config, p) << '\n';
+    };
 
   if (interrupt_requested) return interrupted_before_start(root);
   md::run::EnsembleRun run;
@@ -302,7 +237,8 @@ int run_simulation(const std::optional<md::config::RunConfig>& given, const Simu
     } catch (const std::exception& e) {
       std::cerr << "haff run: writing the output failed: " << e.what() << '\n';
       status = 1;
-      if (ranks.size() == 1) keep_finished_work(config, run, ro, assigned, checkpoint_file);
+      if (ranks.size() == 1)
+        std::cerr << "haff run: " << md::run::keep_finished_work(config, run, ro, assigned, checkpoint_file) << '\n';
     }
   }
   if (kept_aside) {
@@ -315,35 +251,20 @@ int run_simulation(const std::optional<md::config::RunConfig>& given, const Simu
   std::filesystem::remove(checkpoint_file, ignored);
 
   if (root) {
-    std::uint64_t collisions = 0, events = 0, production = 0;
-    for (const auto& [r, t] : run.totals) {
-      collisions += t.collisions;
-      events += t.events;
-      production += t.production_collisions;
-    }
-    const auto& last = run.totals.rbegin()->second;
     if (!o.quiet)
       std::cerr << fmt::format("haff run: wrote {} ({} realisations, {:.4g} collisions in {}, {:.3g} collisions/s)\n",
                                written.string(), run.totals.size(), static_cast<double>(collisions_here),
-                               duration_text(wall), static_cast<double>(collisions_here) / wall);
+                               md::run::duration_text(wall), static_cast<double>(collisions_here) / wall);
     if (o.json) {
-      nlohmann::json j;
-      j["collisions"] = collisions;
-      j["events"] = events;
-      j["production_collisions"] = production;
-      j["tau"] = last.tau;
-      j["time"] = last.time;
-      j["T"] = last.temperature;
-      j["wall_s"] = wall;
-      j["collisions_per_s"] = static_cast<double>(collisions_here) / wall;
-      j["peak_rss_bytes"] = peak;
-      j["realisations"] = run.totals.size();
-      j["last_realisation"] = run.totals.rbegin()->first;
-      j["threads"] = md::stats::thread_count(config.ensemble.threads);
-      j["ranks"] = ranks.size();
-      j["resumed"] = o.resume.has_value();
-      j["output"] = written.string();
-      std::cout << j.dump() << std::endl;
+      md::run::RunSummaryInputs in;
+      in.collisions_here = collisions_here;
+      in.wall_s = wall;
+      in.peak_rss_bytes = peak;
+      in.threads = md::stats::thread_count(config.ensemble.threads);
+      in.ranks = ranks.size();
+      in.resumed = o.resume.has_value();
+      in.output = written;
+      std::cout << md::run::run_summary(run, in).dump() << std::endl;
     }
   }
   return 0;

@@ -9,9 +9,9 @@ namespace haff::md {
 
 template <int D>
 Box<D> cubic_box_for_density(std::size_t n_particles, double number_density) {
-  if (n_particles == 0) throw std::invalid_argument("system.N must be positive");
+  if (n_particles == 0) throw std::invalid_argument("the particle number N must be positive");
   if (!(number_density > 0.0) || !std::isfinite(number_density))
-    throw std::invalid_argument(fmt::format("system.n must be a positive number, got {}", number_density));
+    throw std::invalid_argument(fmt::format("the number density n must be a positive number, got {}", number_density));
   Box<D> box;
   const double L = std::pow(static_cast<double>(n_particles) / number_density, 1.0 / D);
   box.edge.fill(L);

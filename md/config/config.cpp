@@ -66,20 +66,6 @@ const char* name(VelocityDistribution v) {
 const char* name(Placement v) {
   return v == Placement::random ? "random" : "lattice";
 }
-const char* name(CollisionRule v) {
-  return v == CollisionRule::constant ? "constant" : "tc";
-}
-const char* name(ThermostatKind v) {
-  switch (v) {
-    case ThermostatKind::none:
-      return "none";
-    case ThermostatKind::white_noise:
-      return "white_noise";
-    case ThermostatKind::white_noise_poisson:
-      return "white_noise_poisson";
-  }
-  return "?";
-}
 const char* name(NoiseDistribution v) {
   return v == NoiseDistribution::uniform ? "uniform" : "gaussian";
 }

@@ -16,6 +16,8 @@
 
 #include "md/common/enumerations.hpp"
 #include "md/observers/wave_shells.hpp"
+#include "md/rules/rule_list.hpp"
+#include "md/thermostats/thermostat_list.hpp"
 
 namespace haff::md::config {
 
@@ -25,8 +27,10 @@ using md::DsmcKernel;
 using md::NoiseDistribution;
 using md::Placement;
 using md::VelocityDistribution;
-enum class CollisionRule { constant, tc };
-enum class ThermostatKind { none, white_noise, white_noise_poisson };
+// The collision rule and the thermostat: members of their lists (md/rules/rule_list.hpp,
+// md/thermostats/thermostat_list.hpp), named by each member's `name`.
+using CollisionRule = md::RuleId;
+using ThermostatKind = md::ThermostatId;
 enum class GridSpacing { none, linear, log, list };
 // The solver: event-driven molecular dynamics, or DSMC of the homogeneous Boltzmann-Enskog
 // equation (md/dsmc/).
@@ -70,7 +74,7 @@ struct EquilibrationConfig {
 };
 
 struct ProductionConfig {
-  CollisionRule rule = CollisionRule::constant;
+  CollisionRule rule = CollisionRule::named("constant");
   double r = 1.0;
   std::optional<double> t_c;  // TC model duration; set exactly when rule == tc
   // The run stops at whichever of these comes first; at least one is set.
@@ -81,7 +85,7 @@ struct ProductionConfig {
 };
 
 struct ThermostatConfig {
-  ThermostatKind kind = ThermostatKind::none;
+  ThermostatKind kind = ThermostatKind::named("none");
   double A = 1e-3;
   std::optional<double> dt;  // set whenever kind != none
   NoiseDistribution noise = NoiseDistribution::uniform;
@@ -183,14 +187,18 @@ struct RunConfig {
 // Names of the enumerations as they appear in TOML.
 const char* name(VelocityDistribution v);
 const char* name(Placement v);
-const char* name(CollisionRule v);
-const char* name(ThermostatKind v);
 const char* name(NoiseDistribution v);
 const char* name(GridSpacing v);
 const char* name(Clock v);
 const char* name(Solver v);
 const char* name(DsmcKernel v);
 const char* name(EngineScheme v);
+
+// A list member's name (the collision rule, the thermostat).
+template <class List>
+const char* name(md::TypeId<List> v) {
+  return v.name();
+}
 
 // Every value of each enumeration, in declaration order: the names a configuration accepts.
 template <class E>
@@ -203,14 +211,9 @@ template <>
 struct EnumNames<Placement> {
   static constexpr std::array values{Placement::random, Placement::lattice};
 };
-template <>
-struct EnumNames<CollisionRule> {
-  static constexpr std::array values{CollisionRule::constant, CollisionRule::tc};
-};
-template <>
-struct EnumNames<ThermostatKind> {
-  static constexpr std::array values{ThermostatKind::none, ThermostatKind::white_noise,
-                                     ThermostatKind::white_noise_poisson};
+template <class List>
+struct EnumNames<md::TypeId<List>> {
+  static constexpr auto values = md::TypeId<List>::all();
 };
 template <>
 struct EnumNames<NoiseDistribution> {

@@ -24,6 +24,14 @@ struct IsOptional : std::false_type {};
 template <class T>
 struct IsOptional<std::optional<T>> : std::true_type {};
 
+// A field named by a string: an enumeration, or a member of a type list (the rule, the thermostat).
+template <class T>
+struct IsListMember : std::false_type {};
+template <class List>
+struct IsListMember<md::TypeId<List>> : std::true_type {};
+template <class T>
+constexpr bool is_named_choice = std::is_enum_v<T> || IsListMember<T>::value;
+
 template <class T>
 constexpr Kind kind_of() {
   if constexpr (std::is_same_v<T, bool>)
@@ -32,7 +40,7 @@ constexpr Kind kind_of() {
     return Kind::integer;
   else if constexpr (std::is_floating_point_v<T>)
     return Kind::real;
-  else if constexpr (std::is_same_v<T, std::string> || std::is_enum_v<T>)
+  else if constexpr (std::is_same_v<T, std::string> || is_named_choice<T>)
     return Kind::string;
   else if constexpr (std::is_same_v<T, std::vector<double>>)
     return Kind::real_list;
@@ -48,7 +56,7 @@ Value to_value(const T& field) {
     return field;
   else if constexpr (std::is_integral_v<T>)
     return static_cast<std::int64_t>(field);
-  else if constexpr (std::is_enum_v<T>)
+  else if constexpr (is_named_choice<T>)
     return std::string(name(field));
   else
     return field;
@@ -63,7 +71,7 @@ void from_value(const Value& v, T& field) {
     field = static_cast<T>(std::get<std::int64_t>(v));
   else if constexpr (std::is_floating_point_v<T>)
     field = std::get<double>(v);
-  else if constexpr (std::is_enum_v<T>) {
+  else if constexpr (is_named_choice<T>) {
     for (T e : EnumNames<T>::values)
       if (std::get<std::string>(v) == name(e)) field = e;
   } else
@@ -92,7 +100,7 @@ class Key {
       using T = typename Raw::value_type;
       spec_.presence = Presence::optional;
       spec_.kind = kind_of<T>();
-      if constexpr (std::is_enum_v<T>) spec_.choices = enum_choices<T>();
+      if constexpr (is_named_choice<T>) spec_.choices = enum_choices<T>();
       spec_.set = [access](RunConfig& c, const Value& v) {
         T x{};
         from_value(v, x);
@@ -105,7 +113,7 @@ class Key {
       };
     } else {
       spec_.kind = kind_of<Raw>();
-      if constexpr (std::is_enum_v<Raw>) spec_.choices = enum_choices<Raw>();
+      if constexpr (is_named_choice<Raw>) spec_.choices = enum_choices<Raw>();
       spec_.set = [access](RunConfig& c, const Value& v) { from_value(v, access(c)); };
       spec_.get = [access](const RunConfig& c) -> std::optional<Value> { return to_value(access(c)); };
     }
@@ -183,10 +191,11 @@ auto compose(Outer outer, Inner inner) {
   }
 
 Condition tc_rule() {
-  return {[](const RunConfig& c) { return c.production.rule == CollisionRule::tc; }, "`production.rule` = \"tc\""};
+  return {[](const RunConfig& c) { return c.production.rule == CollisionRule::named("tc"); },
+          "`production.rule` = \"tc\""};
 }
 Condition heated() {
-  return {[](const RunConfig& c) { return c.thermostat.kind != ThermostatKind::none; },
+  return {[](const RunConfig& c) { return c.thermostat.kind != ThermostatKind::named("none"); },
           "`thermostat.kind` is not \"none\""};
 }
 Condition two_time_on() {

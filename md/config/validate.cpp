@@ -50,7 +50,7 @@ bool regular(const GridConfig& g) {
 // The default kick interval needs a steady state (0 < r < 1) and valid system parameters; when they
 // are out of range the key stays absent and validation reports the real error.
 void resolve_kick_interval(RunConfig& c) {
-  if (c.thermostat.kind == ThermostatKind::none || c.thermostat.dt) return;
+  if (c.thermostat.kind == ThermostatKind::named("none") || c.thermostat.dt) return;
   const double r = c.production.r;
   const double sigma = c.system.sigma, mass = c.system.mass, A = c.thermostat.A;
   if (!(r > 0.0 && r < 1.0) || !(sigma > 0.0) || !(mass > 0.0) || !(A > 0.0) || c.system.N < 2) return;
@@ -189,7 +189,7 @@ class Checks {
   void production() {
     const auto& p = c_.production;
     required_when();
-    if (c_.system.solver == Solver::dsmc && p.rule != CollisionRule::constant && clean({"production.rule"}))
+    if (c_.system.solver == Solver::dsmc && p.rule != CollisionRule::named("constant") && clean({"production.rule"}))
       error(fmt::format("production.rule = {} is not available with system.solver = \"dsmc\": the DSMC solver "
                         "has constant restitution only (production.rule = \"constant\")",
                         quote_toml(name(p.rule))),

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "md/rules/rule.hpp"
+
 namespace haff::md::dsmc {
 
 struct Parameters {
@@ -36,14 +38,13 @@ struct Parameters {
       if (!(v > 0.0) || !(v < 1e300))
         throw std::invalid_argument(fmt::format("{} must be positive and finite, got {}", key, v));
     };
-    positive("system.n (number density)", number_density);
-    positive("system.sigma", sigma);
-    positive("system.mass", mass);
-    positive("dsmc.chi", chi);
-    positive("dsmc.refresh_tau", refresh_tau);
-    if (!(restitution > 0.0 && restitution <= 1.0))
-      throw std::invalid_argument(fmt::format("production.r (restitution) must lie in (0, 1], got {}", restitution));
-    if (maxwell_kernel) positive("dsmc.maxwell_frequency", maxwell_frequency);
+    positive("the number density n", number_density);
+    positive("the diameter sigma", sigma);
+    positive("the mass m", mass);
+    positive("the contact value chi", chi);
+    positive("the majorant refresh interval", refresh_tau);
+    check_restitution(restitution);
+    if (maxwell_kernel) positive("the Maxwell-model collision frequency", maxwell_frequency);
   }
 };
 

@@ -96,8 +96,8 @@ class Simulation {
       : p_(parameters), rng_(parameters.seed, parameters.realisation), thermo_(std::move(thermostat)) {
     p_.validate(Kernel::kind == KernelKind::maxwell);
     n_ = velocities.size();
-    if (n_ < 2) throw std::invalid_argument(fmt::format("system.N must be at least 2, got {}", n_));
-    if (n_ >= (std::size_t{1} << 31)) throw std::invalid_argument("system.N must be below 2^31");
+    if (n_ < 2) throw std::invalid_argument(fmt::format("the particle number N must be at least 2, got {}", n_));
+    if (n_ >= (std::size_t{1} << 31)) throw std::invalid_argument("the particle number N must be below 2^31");
     q_.resize(n_);
     for (std::size_t i = 0; i < n_; ++i) {
       for (double c : velocities[i])

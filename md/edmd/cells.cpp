@@ -10,7 +10,7 @@ namespace haff::md {
 
 template <int D>
 CellGrid<D> CellGrid<D>::make(const Box<D>& box, double sigma, double target_edge) {
-  if (!(sigma > 0.0)) throw std::invalid_argument(fmt::format("system.sigma must be positive, got {}", sigma));
+  if (!(sigma > 0.0)) throw std::invalid_argument(fmt::format("the diameter sigma must be positive, got {}", sigma));
   const double min_edge = sigma * (1.0 + 1e-9);
   CellGrid grid;
   for (int k = 0; k < D; ++k) {

@@ -1,30 +1,20 @@
 #pragma once
-// The engine instantiations compiled once into haff_md (md/edmd/engine.cpp). Including this header
-// instead of instantiating Engine in every translation unit keeps builds fast; a new rule or
-// thermostat outside this list simply instantiates Engine itself.
+// The engine instantiations compiled once into haff_md (md/edmd/engine.cpp, and the windowed
+// scheme's md/edmd/windows/engine.cpp): every rule of md/rules/rule_list.hpp with every thermostat
+// of md/thermostats/thermostat_list.hpp, in 2D and 3D. Including this header instead of
+// instantiating Engine in every translation unit keeps builds fast; a rule or thermostat outside
+// the lists simply instantiates Engine itself.
 
 #include "md/edmd/engine.hpp"
-#include "md/rules/constant_restitution.hpp"
-#include "md/rules/tc_model.hpp"
-#include "md/thermostats/none.hpp"
-#include "md/thermostats/white_noise.hpp"
-#include "md/thermostats/white_noise_poisson.hpp"
+#include "md/rules/rule_list.hpp"
+#include "md/thermostats/thermostat_list.hpp"
 
 namespace haff::md {
 
-#define HAFF_MD_ENGINE_INSTANCES(X)               \
-  X(2, ConstantRestitution, NoThermostat<2>)      \
-  X(3, ConstantRestitution, NoThermostat<3>)      \
-  X(2, TCModel, NoThermostat<2>)                  \
-  X(3, TCModel, NoThermostat<3>)                  \
-  X(2, ConstantRestitution, WhiteNoise<2>)        \
-  X(3, ConstantRestitution, WhiteNoise<3>)        \
-  X(2, TCModel, WhiteNoise<2>)                    \
-  X(3, TCModel, WhiteNoise<3>)                    \
-  X(2, ConstantRestitution, WhiteNoisePoisson<2>) \
-  X(3, ConstantRestitution, WhiteNoisePoisson<3>) \
-  X(2, TCModel, WhiteNoisePoisson<2>)             \
-  X(3, TCModel, WhiteNoisePoisson<3>)
+// X(D, Rule, Thermostat) for every instance.
+#define HAFF_MD_ENGINE_INSTANCE_DIMENSIONS(T, R, X) X(2, R, T<2>) X(3, R, T<3>)
+#define HAFF_MD_ENGINE_INSTANCES_OF_RULE(R, X) HAFF_MD_THERMOSTATS(HAFF_MD_ENGINE_INSTANCE_DIMENSIONS, R, X)
+#define HAFF_MD_ENGINE_INSTANCES(X) HAFF_MD_RULES(HAFF_MD_ENGINE_INSTANCES_OF_RULE, X)
 
 #define HAFF_MD_EXTERN_ENGINE(D, R, T) extern template class Engine<D, R, T>;
 HAFF_MD_ENGINE_INSTANCES(HAFF_MD_EXTERN_ENGINE)

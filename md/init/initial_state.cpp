@@ -13,7 +13,7 @@ namespace haff::md {
 template <int D>
 double number_density_for_packing_fraction(double phi, double sigma) {
   if (!(phi > 0.0 && phi < 1.0))
-    throw std::invalid_argument(fmt::format("system.phi (packing fraction) must lie in (0, 1), got {}", phi));
+    throw std::invalid_argument(fmt::format("the packing fraction phi must lie in (0, 1), got {}", phi));
   return theory::closed_form::number_density(D, phi, sigma);
 }
 

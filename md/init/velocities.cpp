@@ -14,10 +14,10 @@ namespace haff::md {
 template <int D>
 std::vector<Vec<D>> draw_velocities(std::size_t n, VelocityDistribution dist, double T0, double mass,
                                     std::uint64_t seed, std::uint64_t realisation) {
-  if (n < 2) throw std::invalid_argument("system.N must be at least 2");
+  if (n < 2) throw std::invalid_argument("the particle number N must be at least 2");
   if (!(T0 > 0.0) || !std::isfinite(T0))
     throw std::invalid_argument(fmt::format("initial.T0 must be a positive number, got {}", T0));
-  if (!(mass > 0.0)) throw std::invalid_argument(fmt::format("system.mass must be positive, got {}", mass));
+  if (!(mass > 0.0)) throw std::invalid_argument(fmt::format("the mass m must be positive, got {}", mass));
   SequentialRng rng(seed, realisation, StreamPurpose::velocities);
   std::vector<Vec<D>> v(n);
   for (auto& vi : v)

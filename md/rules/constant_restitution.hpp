@@ -11,11 +11,10 @@
 //   void save(StateArrays&) const; void load(const StateArrays&, N);
 
 #include <cstdint>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
 #include "md/common/state_arrays.hpp"
+#include "md/rules/rule.hpp"
 
 namespace haff::md {
 
@@ -23,14 +22,11 @@ struct ConstantRestitution {
   static constexpr const char* name = "constant";
   double r = 1.0;
 
-  explicit ConstantRestitution(double restitution = 1.0) : r(restitution) { validate(); }
-  void validate() const {
-    if (!(r > 0.0 && r <= 1.0))
-      throw std::invalid_argument("production.r (restitution) must lie in (0, 1], got " + std::to_string(r));
-  }
+  explicit ConstantRestitution(double restitution = 1.0) : r(restitution) { check_restitution(r); }
+  explicit ConstantRestitution(const RuleParameters& p) : ConstantRestitution(p.r) {}
   void set_restitution(double value) {
+    check_restitution(value);
     r = value;
-    validate();
   }
 
   [[nodiscard]] double restitution(std::uint32_t, std::uint32_t, double, double) const { return r; }

@@ -7,11 +7,13 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
-#include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "md/common/permute.hpp"
 #include "md/common/state_arrays.hpp"
+#include "md/rules/rule.hpp"
 
 namespace haff::md {
 
@@ -22,14 +24,14 @@ struct TCModel {
   std::vector<double> last_collision;  // per particle; -inf before the first
 
   TCModel(double restitution, double contact_duration) : r(restitution), tc(contact_duration) { validate(); }
+  explicit TCModel(const RuleParameters& p) : TCModel(p.r, p.t_c) {}
   void validate() const {
-    if (!(r > 0.0 && r <= 1.0))
-      throw std::invalid_argument("production.r (restitution) must lie in (0, 1], got " + std::to_string(r));
-    if (!(tc >= 0.0)) throw std::invalid_argument("production.tc must be >= 0, got " + std::to_string(tc));
+    check_restitution(r);
+    if (!(tc >= 0.0)) throw std::invalid_argument(fmt::format("the TC duration t_c must be >= 0, got {}", tc));
   }
   void set_restitution(double value) {
+    check_restitution(value);
     r = value;
-    validate();
   }
 
   [[nodiscard]] double restitution(std::uint32_t i, std::uint32_t j, double t, double) const {

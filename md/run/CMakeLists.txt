@@ -6,6 +6,7 @@ target_sources(haff_md_run PRIVATE
   checkpoint.cpp
   ensemble.cpp
   output.cpp
+  job.cpp
   memory_estimate.cpp
   state_check.cpp
 )

@@ -4,14 +4,14 @@
 // md/run/ is written once for any simulation type (Engine<D, Rule, Thermostat> or
 // dsmc::Simulation<D, Kernel, Thermostat>; md/run/solvers.hpp says how each is built).
 //
-// A new thermostat (md/thermostats/) plugs in here: one `case` in with_thermostat(), one
-// make_thermostat() overload in md/run/solvers.hpp that builds it from the configuration, and its
-// Engine instances in md/edmd/instances.hpp (and DSMC instances in md/dsmc/instances.hpp).
+// The rules and thermostats come from their lists (md/rules/rule_list.hpp,
+// md/thermostats/thermostat_list.hpp): a new one needs no change here.
 
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -30,15 +30,7 @@ class Unavailable : public std::runtime_error {
 // Calls f.template operator()<Thermostat>() for the configuration's thermostat in dimension D.
 template <int D, class F>
 decltype(auto) with_thermostat(const config::RunConfig& c, F&& f) {
-  switch (c.thermostat.kind) {
-    case config::ThermostatKind::none:
-      return f.template operator()<NoThermostat<D>>();
-    case config::ThermostatKind::white_noise:
-      return f.template operator()<WhiteNoise<D>>();
-    case config::ThermostatKind::white_noise_poisson:
-      return f.template operator()<WhiteNoisePoisson<D>>();
-  }
-  throw std::logic_error("unknown thermostat kind");
+  return with_type_at<Thermostats<D>>(c.thermostat.kind.index, std::forward<F>(f));
 }
 
 template <int D, class Rule, class F>
@@ -48,8 +40,7 @@ decltype(auto) dispatch_thermostat(const config::RunConfig& c, F&& f) {
 
 template <int D, class F>
 decltype(auto) dispatch_rule(const config::RunConfig& c, F&& f) {
-  if (c.production.rule == config::CollisionRule::tc) return dispatch_thermostat<D, TCModel>(c, f);
-  return dispatch_thermostat<D, ConstantRestitution>(c, f);
+  return with_type_at<Rules>(c.production.rule.index, [&]<class Rule>() { return dispatch_thermostat<D, Rule>(c, f); });
 }
 
 // Calls f.template operator()<D, Rule, Thermostat>() for the configuration's types; throws

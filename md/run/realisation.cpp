@@ -146,7 +146,7 @@ class RealisationRun {
       try {
         if (engine_->run(chunk).reason != StopReason::events) return;
       } catch (const InelasticCollapse& e) {
-        if (phase_ != Phase::production || c_.production.rule != config::CollisionRule::tc) throw;
+        if (phase_ != Phase::production || c_.production.rule != config::CollisionRule::named("tc")) throw;
         throw InelasticCollapse(tc_collapse_advice(e.what(), time_before, collisions_before));
       }
       poll();

@@ -24,47 +24,36 @@
 
 namespace haff::md::run {
 
-template <class Rule>
-struct RuleTag {};
-
-// The production rule with restitution r (r = 1 for the elastic equilibration).
-inline ConstantRestitution make_rule(RuleTag<ConstantRestitution>, const config::RunConfig&, double r) {
-  return ConstantRestitution(r);
-}
-inline TCModel make_rule(RuleTag<TCModel>, const config::RunConfig& c, double r) {
-  return TCModel(r, c.production.t_c.value_or(0.0));
+// The parameters of the production rule with restitution r (r = 1 for the elastic equilibration).
+inline RuleParameters rule_parameters(const config::RunConfig& c, double r) {
+  RuleParameters p;
+  p.r = r;
+  p.t_c = c.production.t_c.value_or(0.0);
+  return p;
 }
 
-template <class Thermostat>
-struct ThermostatTag {};
-
-// The production thermostat of one realisation (its random stream is keyed on seed and
-// realisation). The solver only starts it when production begins.
-template <int D>
-NoThermostat<D> make_thermostat(ThermostatTag<NoThermostat<D>>, const config::RunConfig&, std::int64_t) {
-  return {};
-}
-
-// Kick parameters from the (resolved, validated) configuration; the stream is keyed on the run's
-// seed and the realisation index.
-inline WhiteNoiseParameters kick_parameters(const config::RunConfig& c, std::int64_t realisation) {
-  if (!c.thermostat.dt) throw std::invalid_argument("thermostat.dt is not set (a validated configuration has it)");
-  WhiteNoiseParameters p;
+// The production thermostat's parameters for one realisation (its random stream is keyed on the
+// run's seed and the realisation index). The solver only starts it when production begins.
+inline ThermostatParameters thermostat_parameters(const config::RunConfig& c, std::int64_t realisation) {
+  ThermostatParameters p;
   p.A = c.thermostat.A;
-  p.dt = *c.thermostat.dt;
+  p.dt = c.thermostat.dt.value_or(p.dt);  // set whenever the thermostat kicks (md/config/validate.cpp)
   p.noise = c.thermostat.noise;
   p.seed = static_cast<std::uint64_t>(c.system.seed);
   p.realisation = static_cast<std::uint32_t>(realisation);
   return p;
 }
-template <int D>
-WhiteNoise<D> make_thermostat(ThermostatTag<WhiteNoise<D>>, const config::RunConfig& c, std::int64_t realisation) {
-  return WhiteNoise<D>(kick_parameters(c, realisation));
+
+// Both solvers build their rule and thermostat from these: Rule(rule_parameters(...)),
+// Thermostat(thermostat_parameters(...)) (the concepts in md/rules/rule.hpp and
+// md/thermostats/thermostat.hpp require the constructors).
+template <class Rule>
+Rule make_rule(const config::RunConfig& c, double r) {
+  return Rule(rule_parameters(c, r));
 }
-template <int D>
-WhiteNoisePoisson<D> make_thermostat(ThermostatTag<WhiteNoisePoisson<D>>, const config::RunConfig& c,
-                                     std::int64_t realisation) {
-  return WhiteNoisePoisson<D>(kick_parameters(c, realisation));
+template <class Thermostat>
+Thermostat make_thermostat(const config::RunConfig& c, std::int64_t realisation) {
+  return Thermostat(thermostat_parameters(c, realisation));
 }
 
 // DSMC parameters of realisation `realisation` from a resolved configuration (md/config/validate.cpp
@@ -110,12 +99,11 @@ struct SolverOps<Engine<D, Rule, Thermostat>> {
   static constexpr int dimension = D;
 
   static std::unique_ptr<Sim> build(const config::RunConfig& c, std::int64_t r) {
-    return std::make_unique<Sim>(engine_initial_state<D>(c, r), make_rule(RuleTag<Rule>{}, c, 1.0),
-                                 make_thermostat(ThermostatTag<Thermostat>{}, c, r));
+    return std::make_unique<Sim>(engine_initial_state<D>(c, r), make_rule<Rule>(c, 1.0),
+                                 make_thermostat<Thermostat>(c, r));
   }
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
-    return std::make_unique<Sim>(s, make_rule(RuleTag<Rule>{}, c, 1.0),
-                                 make_thermostat(ThermostatTag<Thermostat>{}, c, r));
+    return std::make_unique<Sim>(s, make_rule<Rule>(c, 1.0), make_thermostat<Thermostat>(c, r));
   }
   static void set_restitution(Sim& sim, double r) { sim.rule().set_restitution(r); }
 };
@@ -130,10 +118,10 @@ struct SolverOps<dsmc::Simulation<D, Kernel, Thermostat>> {
     const auto v =
         draw_velocities<D>(static_cast<std::size_t>(c.system.N), c.initial.velocity, c.initial.T0, c.system.mass,
                            static_cast<std::uint64_t>(c.system.seed), static_cast<std::uint64_t>(r));
-    return std::make_unique<Sim>(v, dsmc_parameters(c, r), make_thermostat(ThermostatTag<Thermostat>{}, c, r));
+    return std::make_unique<Sim>(v, dsmc_parameters(c, r), make_thermostat<Thermostat>(c, r));
   }
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
-    return std::make_unique<Sim>(s, make_thermostat(ThermostatTag<Thermostat>{}, c, r));
+    return std::make_unique<Sim>(s, make_thermostat<Thermostat>(c, r));
   }
   static void set_restitution(Sim& sim, double r) { sim.set_restitution(r); }
 };

@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "md/config/config.hpp"
-#include "md/run/solvers.hpp"
 #include "md/edmd/windows/instances.hpp"
+#include "md/run/solvers.hpp"
 
 namespace haff::md::run {
 
@@ -37,12 +37,11 @@ struct SolverOps<windows::Engine<D, Rule, Thermostat>> {
   static constexpr int dimension = D;
 
   static std::unique_ptr<Sim> build(const config::RunConfig& c, std::int64_t r) {
-    return std::make_unique<Sim>(engine_initial_state<D>(c, r), make_rule(RuleTag<Rule>{}, c, 1.0),
-                                 make_thermostat(ThermostatTag<Thermostat>{}, c, r));
+    return std::make_unique<Sim>(engine_initial_state<D>(c, r), make_rule<Rule>(c, 1.0),
+                                 make_thermostat<Thermostat>(c, r));
   }
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
-    return std::make_unique<Sim>(s, make_rule(RuleTag<Rule>{}, c, 1.0),
-                                 make_thermostat(ThermostatTag<Thermostat>{}, c, r));
+    return std::make_unique<Sim>(s, make_rule<Rule>(c, 1.0), make_thermostat<Thermostat>(c, r));
   }
   static void set_restitution(Sim& sim, double r) { sim.rule().set_restitution(r); }
 };

@@ -25,6 +25,7 @@
 
 #include "md/common/state_arrays.hpp"
 #include "md/common/vec.hpp"
+#include "md/thermostats/thermostat.hpp"
 
 namespace haff::md {
 
@@ -34,6 +35,9 @@ struct NoThermostat {
   static constexpr bool has_global_actions = false;
   static constexpr bool has_particle_events = false;
   static constexpr bool global_action_changes_all = false;
+
+  NoThermostat() = default;
+  explicit NoThermostat(const ThermostatParameters&) {}
 
   [[nodiscard]] double next_global_time() const { return std::numeric_limits<double>::infinity(); }
   void begin_global(double) {}

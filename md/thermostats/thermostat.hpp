@@ -4,20 +4,46 @@
 // times (global actions) or on single particles at their own times (particle events); it never
 // measures.
 
+#include <cmath>
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "md/common/enumerations.hpp"
 #include "md/common/state_arrays.hpp"
 #include "md/common/vec.hpp"
 
 namespace haff::md {
 
+// What a thermostat is built from: every thermostat's parameters in one struct, filled from a
+// configuration by md/run/solvers.hpp (thermostat_parameters). A thermostat reads the members it
+// needs; one with a new parameter adds it here.
+struct ThermostatParameters {
+  double A = 0.001;  // noise strength (the paper: 0.001)
+  double dt = 1.0;   // time between kicks (see md/thermostats/defaults.hpp)
+  NoiseDistribution noise = NoiseDistribution::uniform;
+  bool remove_centre_of_mass = true;
+  std::uint64_t seed = 1;
+  std::uint32_t realisation = 0;
+
+  // The noise thermostats' preconditions.
+  void validate() const {
+    if (!(A > 0.0) || !std::isfinite(A))
+      throw std::invalid_argument(fmt::format("the noise strength A must be a positive number, got {}", A));
+    if (!(dt > 0.0) || !std::isfinite(dt))
+      throw std::invalid_argument(fmt::format("the kick interval dt must be a positive number, got {}", dt));
+  }
+};
+
 template <class T, int D>
 concept ThermostatFor = requires(T thermostat, const T& cthermostat, std::uint32_t i, double t, Vec<D>& v,
                                  StateArrays& out, const StateArrays& in, const std::vector<std::uint32_t>& ids) {
   { T::name } -> std::convertible_to<const char*>;
+  requires std::constructible_from<T, const ThermostatParameters&>;
   { T::has_global_actions } -> std::convertible_to<bool>;
   { T::has_particle_events } -> std::convertible_to<bool>;
   { T::global_action_changes_all } -> std::convertible_to<bool>;

@@ -19,24 +19,12 @@
 #include "md/common/state_arrays.hpp"
 #include "md/common/vec.hpp"
 #include "md/thermostats/noise.hpp"
+#include "md/thermostats/thermostat.hpp"
 
 namespace haff::md {
 
-struct WhiteNoiseParameters {
-  double A = 0.001;  // noise strength (the paper: 0.001)
-  double dt = 1.0;   // time between kicks (see md/thermostats/defaults.hpp)
-  NoiseDistribution noise = NoiseDistribution::uniform;
-  bool remove_centre_of_mass = true;
-  std::uint64_t seed = 1;
-  std::uint32_t realisation = 0;
-
-  void validate() const {
-    if (!(A > 0.0) || !std::isfinite(A))
-      throw std::invalid_argument("thermostat.A must be a positive number, got " + std::to_string(A));
-    if (!(dt > 0.0) || !std::isfinite(dt))
-      throw std::invalid_argument("thermostat.dt must be a positive number, got " + std::to_string(dt));
-  }
-};
+// The kick parameters (md/thermostats/thermostat.hpp).
+using WhiteNoiseParameters = ThermostatParameters;
 
 template <int D>
 class WhiteNoise {

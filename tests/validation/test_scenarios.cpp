@@ -41,7 +41,7 @@ TEST(Scenarios, EveryFileLoadsAndItsChecksAreKnown) {
         ASSERT_NO_THROW(loaded = s.configuration(v)) << v.name;
         const auto& c = loaded.config;
         // A heated configuration must say it needs the thermostat.
-        if (c.thermostat.kind != md::config::ThermostatKind::none) {
+        if (c.thermostat.kind != md::config::ThermostatKind::named("none")) {
           EXPECT_NE(std::find(s.requires_.begin(), s.requires_.end(), capability::white_noise), s.requires_.end());
         }
         EXPECT_TRUE(c.production.tau_max.has_value());

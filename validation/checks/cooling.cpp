@@ -59,13 +59,11 @@ void haff_rate_tau(const CheckContext& ctx, Params& p, CheckOutput& out) {
     if (model == theory::VacfModel::maxwell_molecules) return -(1.0 - in.r * in.r) / (2.0 * in.gas.d);
     return -temperature_model(in, GasState::cooling, a).eps_tau() / in.gas.d;
   };
-  Check c;
-  c.name = ctx.name();
-  c.observable = "d ln T / d tau";
-  c.estimator = fmt::format("per realisation: least-squares slope of ln T against tau over [{}, {}] ({} points)",
-                            w.from, w.to, idx.size());
-  fill(c, mean_over_realisations(slopes));
-  c.predicted = predict(approx, theory::VacfSonineClosure::standard);
+  Check c =
+      predicted_check(ctx, "d ln T / d tau",
+                      fmt::format("per realisation: least-squares slope of ln T against tau over [{}, {}] ({} points)",
+                                  w.from, w.to, idx.size()),
+                      mean_over_realisations(slopes), predict, approx, terms);
   if (model == theory::VacfModel::maxwell_molecules)
     c.prediction =
         "-(1 - r^2)/(2d): the inelastic Maxwell model cools exactly exponentially in tau (Ben-Naim & "
@@ -75,7 +73,6 @@ void haff_rate_tau(const CheckContext& ctx, Params& p, CheckOutput& out) {
         "Haff's law in tau, -eps_tau/d with eps_tau = (1 - r^2)(1 + 3a2/16)/(1 - a2/16), a2 = "
         "{:.6g} of the HCS (Haff, J. Fluid Mech. 134, 401 (1983); van Noije & Ernst 1998)",
         state_a2(in, GasState::cooling, approx));
-  add_computed_terms(c, terms, predict, approx, theory::VacfSonineClosure::standard);
   Figure f =
       temperature_figure(ctx, T, in, -c.predicted,
                          model == theory::VacfModel::maxwell_molecules ? "exp(-eps tau/2d)" : "Haff's law in tau");
@@ -107,20 +104,15 @@ void haff_rate_t(const CheckContext& ctx, Params& p, CheckOutput& out) {
   const Prediction predict = [&](theory::SonineApproximation a, theory::VacfSonineClosure) {
     return 0.5 * temperature_model(in, GasState::cooling, a).cooling_coefficient();
   };
-  Check c;
-  c.name = ctx.name();
-  c.observable = "d T^(-1/2) / dt";
-  c.estimator = fmt::format(
-      "per realisation: WLS slope (weights 1/mean^2: constant relative noise) of T^(-1/2) against "
-      "its own t over tau in [{}, {}]",
-      w.from, w.to);
-  fill(c, mean_over_realisations(slopes));
-  c.predicted = predict(approx, theory::VacfSonineClosure::standard);
+  Check c = predicted_check(ctx, "d T^(-1/2) / dt",
+                            fmt::format("per realisation: WLS slope (weights 1/mean^2: constant relative noise) of "
+                                        "T^(-1/2) against its own t over tau in [{}, {}]",
+                                        w.from, w.to),
+                            mean_over_realisations(slopes), predict, approx, terms);
   c.prediction = fmt::format(
       "Haff's law T = T0/(1 + t/t0)^2 in real time: slope c/2 with c = ((1 - r^2)/d)(1 + 3a2/16) "
       "omega_1, Enskog omega_1 = {:.6g} (Haff 1983)",
       temperature_model(in, GasState::cooling, approx).omega_1);
-  add_computed_terms(c, terms, predict, approx, theory::VacfSonineClosure::standard);
   // Figure: T(t) with Haff's law.
   const auto model = temperature_model(in, GasState::cooling, approx);
   Figure f;

@@ -27,7 +27,7 @@ theory::SonineApproximation approximation_param(Params& p) {
 // Elastic runs conserve energy: max |T(tau)/T(0) - 1| over every sample and realisation.
 void energy_conservation(const CheckContext& ctx, Params&, CheckOutput& out) {
   const Curves T = one_time(ctx.results, series::temperature);
-  if (ctx.config.production.r != 1.0 || ctx.config.thermostat.kind != md::config::ThermostatKind::none)
+  if (ctx.config.production.r != 1.0 || ctx.config.thermostat.kind != md::config::ThermostatKind::named("none"))
     throw std::invalid_argument("energy_conservation applies to elastic runs without a thermostat");
   double worst = 0.0;
   for (const auto& row : T.value) {
@@ -71,20 +71,15 @@ void collision_frequency(const CheckContext& ctx, Params& p, CheckOutput& out) {
   const auto predict = [&](theory::SonineApproximation a, theory::VacfSonineClosure) {
     return theory::collision_frequency(in.gas, 1.0, state_a2(in, state, a), a);
   };
-  Check c;
-  c.name = ctx.name();
-  c.observable = "collision frequency per particle omega/sqrt(T/m)";
-  c.estimator = fmt::format(
-      "per realisation: (tau_b - tau_a)/(t_b - t_a) over tau in [{}, {}], divided by the mean "
-      "sqrt(T) of its samples",
-      w.from, w.to);
-  fill(c, mean_over_realisations(values));
-  c.predicted = predict(approx, theory::VacfSonineClosure::standard);
+  Check c = predicted_check(ctx, "collision frequency per particle omega/sqrt(T/m)",
+                            fmt::format("per realisation: (tau_b - tau_a)/(t_b - t_a) over tau in [{}, {}], divided "
+                                        "by the mean sqrt(T) of its samples",
+                                        w.from, w.to),
+                            mean_over_realisations(values), predict, approx, terms);
   c.prediction = fmt::format(
       "Enskog omega = 2 pi^((d-1)/2)/Gamma(d/2) chi n sigma^(d-1) sqrt(T/m) (1 - a2/16), "
       "chi = {} (Carnahan-Starling 3D / Henderson 2D), a2 = {:.6g} ({} state, {} Sonine)",
       theory::contact_value(in.gas), state_a2(in, state, approx), to_string(state), p.text("approximation", "linear"));
-  add_computed_terms(c, terms, predict, approx, theory::VacfSonineClosure::standard);
   out.checks.push_back(std::move(c));
 }
 

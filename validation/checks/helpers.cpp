@@ -248,6 +248,19 @@ void fill(Check& c, const Estimate& e) {
     c.estimator += "; " + e.method;
 }
 
+Check predicted_check(const CheckContext& ctx, std::string observable, std::string estimator, const Estimate& e,
+                      const Prediction& predict, theory::SonineApproximation approximation,
+                      const std::vector<std::string>& terms) {
+  Check c;
+  c.name = ctx.name();
+  c.observable = std::move(observable);
+  c.estimator = std::move(estimator);
+  fill(c, e);
+  c.predicted = predict(approximation, theory::VacfSonineClosure::standard);
+  add_computed_terms(c, terms, predict, approximation, theory::VacfSonineClosure::standard);
+  return c;
+}
+
 PlotSeries points(std::string label, std::vector<double> x, std::vector<double> y, std::vector<double> yerr) {
   return PlotSeries{std::move(label), PlotStyle::points, std::move(x), std::move(y), std::move(yerr)};
 }

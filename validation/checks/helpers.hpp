@@ -91,6 +91,14 @@ std::vector<std::string> requested_terms(Params& p, const std::set<std::string>&
 
 void fill(Check& c, const Estimate& e);
 
+// The check of an estimate against a prediction with Sonine-term variants, as the rate and
+// frequency kinds report it: named after the context, the estimate filled in (its method appended
+// to `estimator`), the prediction at (approximation, standard closure) and the requested computed
+// terms added. The caller words c.prediction.
+Check predicted_check(const CheckContext& ctx, std::string observable, std::string estimator, const Estimate& e,
+                      const Prediction& predict, theory::SonineApproximation approximation,
+                      const std::vector<std::string>& terms);
+
 PlotSeries points(std::string label, std::vector<double> x, std::vector<double> y, std::vector<double> yerr = {});
 PlotSeries line(std::string label, std::vector<double> x, std::vector<double> y, PlotStyle style = PlotStyle::line);
 

@@ -182,10 +182,10 @@ class Engine {
   void validate_initial(const InitialState<D>& init) {
     if (init.positions.size() != init.velocities.size())
       throw std::invalid_argument("initial state: positions and velocities differ in number");
-    if (n_ < 2) throw std::invalid_argument(fmt::format("system.N must be at least 2, got {}", n_));
-    if (n_ >= (std::size_t{1} << 31)) throw std::invalid_argument("system.N must be below 2^31");
-    if (!(sigma_ > 0.0)) throw std::invalid_argument(fmt::format("system.sigma must be positive, got {}", sigma_));
-    if (!(mass_ > 0.0)) throw std::invalid_argument(fmt::format("system.mass must be positive, got {}", mass_));
+    if (n_ < 2) throw std::invalid_argument(fmt::format("the particle number N must be at least 2, got {}", n_));
+    if (n_ >= (std::size_t{1} << 31)) throw std::invalid_argument("the particle number N must be below 2^31");
+    if (!(sigma_ > 0.0)) throw std::invalid_argument(fmt::format("the diameter sigma must be positive, got {}", sigma_));
+    if (!(mass_ > 0.0)) throw std::invalid_argument(fmt::format("the mass m must be positive, got {}", mass_));
     for (const auto& v : init.velocities)
       for (double c : v)
         if (!std::isfinite(c)) throw std::invalid_argument("initial state: a velocity is not finite");

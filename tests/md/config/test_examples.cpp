@@ -41,7 +41,7 @@ TEST(ExampleConfigs, PaperProtocolHasThePapersParameters) {
   const auto c = load_file(std::filesystem::path(HAFF_SOURCE_DIR) / "data/configs/paper_protocol_small.toml").config;
   EXPECT_EQ(c.system.n, 0.02);
   EXPECT_EQ(c.equilibration.tau, 100.0);
-  EXPECT_EQ(c.thermostat.kind, ThermostatKind::white_noise);
+  EXPECT_EQ(c.thermostat.kind, ThermostatKind::named("white_noise"));
   EXPECT_EQ(c.thermostat.A, 0.001);
   EXPECT_EQ(c.sampling.tau_w, (std::vector<double>{0.0, 10.0, 50.0, 100.0, 200.0}));
 }

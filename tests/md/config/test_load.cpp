@@ -28,12 +28,12 @@ TEST(ConfigLoad, MinimalConfigTakesTheDocumentedDefaults) {
   EXPECT_EQ(c.initial.velocity, VelocityDistribution::gaussian);
   EXPECT_EQ(c.initial.placement, Placement::random);
   EXPECT_EQ(c.equilibration.tau, 100.0);
-  EXPECT_EQ(c.production.rule, CollisionRule::constant);
+  EXPECT_EQ(c.production.rule, CollisionRule::named("constant"));
   EXPECT_EQ(c.production.r, 0.9);
   EXPECT_FALSE(c.production.t_c.has_value());
   EXPECT_EQ(c.production.tau_max, 10.0);
   EXPECT_FALSE(c.production.t_max.has_value());
-  EXPECT_EQ(c.thermostat.kind, ThermostatKind::none);
+  EXPECT_EQ(c.thermostat.kind, ThermostatKind::named("none"));
   EXPECT_FALSE(c.thermostat.dt.has_value());
   EXPECT_EQ(c.sampling.tau_w, std::vector<double>{0.0});
   EXPECT_EQ(c.sampling.clock, Clock::tau);
@@ -122,11 +122,11 @@ path = "x.ckpt"
   EXPECT_EQ(c.initial.velocity, VelocityDistribution::uniform);
   EXPECT_EQ(c.initial.placement, Placement::lattice);
   EXPECT_EQ(c.equilibration.tau, 0.0);
-  EXPECT_EQ(c.production.rule, CollisionRule::tc);
+  EXPECT_EQ(c.production.rule, CollisionRule::named("tc"));
   EXPECT_EQ(c.production.t_c, 1e-4);
   EXPECT_FALSE(c.production.tau_max.has_value());
   EXPECT_EQ(c.production.collisions_max, 2500000);  // an integral float is accepted for an integer
-  EXPECT_EQ(c.thermostat.kind, ThermostatKind::white_noise_poisson);
+  EXPECT_EQ(c.thermostat.kind, ThermostatKind::named("white_noise_poisson"));
   EXPECT_EQ(c.thermostat.noise, NoiseDistribution::gaussian);
   EXPECT_EQ(c.thermostat.dt, 0.25);
   EXPECT_EQ(c.sampling.observables, (std::vector<std::string>{"temperature", "pressure"}));
@@ -160,7 +160,7 @@ tau_max = 10.0
             "checkpoint.interval=0", "  ensemble.realisations = 3 "})
           .config;
   EXPECT_EQ(c.production.r, 0.75);
-  EXPECT_EQ(c.thermostat.kind, ThermostatKind::white_noise);  // a bare word is a string
+  EXPECT_EQ(c.thermostat.kind, ThermostatKind::named("white_noise"));  // a bare word is a string
   EXPECT_EQ(c.thermostat.dt, 0.5);
   EXPECT_EQ(c.system.box, (std::vector<double>{20.0, 20.0, 20.0}));
   EXPECT_FALSE(c.system.n.has_value());  // no default density once the box is given

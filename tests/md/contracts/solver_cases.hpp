@@ -1,52 +1,98 @@
 #pragma once
-// The solver instances the contract tests run on: every rule and thermostat, on the EDMD engine
-// and on DSMC where they apply, each with a small configuration it is built from through the run
-// driver's SolverOps (md/run/solvers.hpp), exactly as `haff run` builds it.
+// The solver instances the contract tests run on, generated from the rule and thermostat lists
+// (md/rules/rule_list.hpp, md/thermostats/thermostat_list.hpp), so that a new member is covered
+// without a change here: every rule on both engine schemes in 3D and in 2D, every thermostat on
+// both engine schemes and on DSMC. Each instance is built from a small configuration through the
+// run driver's SolverOps (md/run/solvers.hpp), exactly as `haff run` builds it.
+
+#include <gtest/gtest.h>
 
 #include <string>
+#include <type_traits>
 
 #include "md/config/load.hpp"
 #include "md/dsmc/instances.hpp"
 #include "md/edmd/instances.hpp"
+#include "md/edmd/windows/instances.hpp"
 #include "md/run/solvers.hpp"
+#include "md/run/windows_solver.hpp"
 
 namespace haff::md::contracts {
 
-inline std::string case_toml(int d, const std::string& solver, const std::string& rule, const std::string& thermostat,
-                             const std::string& kernel = "hard-sphere") {
+// Keys a rule needs beyond production.r; a rule with required keys adds them here.
+inline std::string rule_keys(const std::string& rule) {
+  return rule == "tc" ? "t_c = 0.001\n" : "";
+}
+
+inline std::string case_toml(int d, const std::string& solver, const std::string& scheme, const std::string& rule,
+                             const std::string& thermostat) {
   std::string t = "[system]\nd = " + std::to_string(d) + "\nN = 400\nn = " + (d == 3 ? "0.05" : "0.1") +
                   "\nseed = 5\nsolver = \"" + solver + "\"\n[equilibration]\ntau = 2.0\n";
-  t += "[production]\nr = 0.85\ntau_max = 6.0\nrule = \"" + rule + "\"\n";
-  if (rule == "tc") t += "t_c = 0.001\n";
+  t += "[production]\nr = 0.85\ntau_max = 6.0\nrule = \"" + rule + "\"\n" + rule_keys(rule);
   t += "[thermostat]\nkind = \"" + thermostat + "\"\n";
   if (thermostat != "none") t += "A = 0.01\n";
-  if (solver == "dsmc") t += "[dsmc]\nkernel = \"" + kernel + "\"\n";
+  if (solver == "dsmc") t += "[dsmc]\nkernel = \"hard-sphere\"\n";
+  if (solver == "edmd") t += "[engine]\nscheme = \"" + scheme + "\"\n";
   t += "[sampling]\ntau_w = []\n[ensemble]\nrealisations = 2\n";
   return t;
 }
 
-template <class S, int D, const char* Solver, const char* Rule, const char* Thermostat>
+template <class Sim>
+struct IsDsmc : std::false_type {};
+template <int D, class K, class T>
+struct IsDsmc<dsmc::Simulation<D, K, T>> : std::true_type {};
+template <class Sim>
+struct IsWindows : std::false_type {};
+template <int D, class R, class T>
+struct IsWindows<windows::Engine<D, R, T>> : std::true_type {};
+
+template <class S>
 struct Case {
   using Sim = S;
-  static constexpr int dimension = D;
+  static constexpr int dimension = run::SolverOps<S>::dimension;
   static config::RunConfig config() {
-    return config::load_string(case_toml(D, Solver, Rule, Thermostat), "contract.toml").config;
+    const std::string thermostat = S::thermostat_type::name;
+    std::string toml;
+    if constexpr (IsDsmc<S>::value)
+      toml = case_toml(dimension, "dsmc", "cells", "constant", thermostat);
+    else
+      toml = case_toml(dimension, "edmd", IsWindows<S>::value ? "windows" : "cells", S::rule_type::name, thermostat);
+    return config::load_string(toml, "contract.toml").config;
   }
 };
 
-inline constexpr char edmd[] = "edmd", dsmc_solver[] = "dsmc";
-inline constexpr char constant[] = "constant", tc[] = "tc";
-inline constexpr char none[] = "none", white_noise[] = "white_noise", poisson[] = "white_noise_poisson";
+// The cases, one list of Case<Sim> per rule and per thermostat, joined into ::testing::Types.
+template <class... Lists>
+struct Join;
+template <class... Ts>
+struct Join<TypeList<Ts...>> {
+  using type = TypeList<Ts...>;
+};
+template <class... As, class... Bs, class... Rest>
+struct Join<TypeList<As...>, TypeList<Bs...>, Rest...> : Join<TypeList<As..., Bs...>, Rest...> {};
 
-using Cases = ::testing::Types<
-    Case<Engine<3, ConstantRestitution, NoThermostat<3>>, 3, edmd, constant, none>,
-    Case<Engine<2, ConstantRestitution, NoThermostat<2>>, 2, edmd, constant, none>,
-    Case<Engine<3, TCModel, NoThermostat<3>>, 3, edmd, tc, none>,
-    Case<Engine<3, ConstantRestitution, WhiteNoise<3>>, 3, edmd, constant, white_noise>,
-    Case<Engine<2, TCModel, WhiteNoise<2>>, 2, edmd, tc, white_noise>,
-    Case<Engine<3, ConstantRestitution, WhiteNoisePoisson<3>>, 3, edmd, constant, poisson>,
-    Case<dsmc::Simulation<3, dsmc::HardSphereKernel<3>, NoThermostat<3>>, 3, dsmc_solver, constant, none>,
-    Case<dsmc::Simulation<2, dsmc::HardSphereKernel<2>, WhiteNoise<2>>, 2, dsmc_solver, constant, white_noise>,
-    Case<dsmc::Simulation<3, dsmc::HardSphereKernel<3>, WhiteNoisePoisson<3>>, 3, dsmc_solver, constant, poisson>>;
+template <class Rule>
+using RuleCases = TypeList<Case<Engine<3, Rule, NoThermostat<3>>>, Case<Engine<2, Rule, WhiteNoise<2>>>,
+                           Case<windows::Engine<3, Rule, WhiteNoise<3>>>>;
+template <template <int> class Thermostat>
+using ThermostatCases = TypeList<Case<Engine<3, ConstantRestitution, Thermostat<3>>>,
+                                 Case<windows::Engine<2, ConstantRestitution, Thermostat<2>>>,
+                                 Case<dsmc::Simulation<3, dsmc::HardSphereKernel<3>, Thermostat<3>>>,
+                                 Case<dsmc::Simulation<2, dsmc::HardSphereKernel<2>, Thermostat<2>>>>;
+
+#define HAFF_TEST_RULE_CASES(R, ...) , RuleCases<R>
+#define HAFF_TEST_THERMOSTAT_CASES(T, ...) , ThermostatCases<T>
+using AllCases =
+    Join<TypeList<> HAFF_MD_RULES(HAFF_TEST_RULE_CASES) HAFF_MD_THERMOSTATS(HAFF_TEST_THERMOSTAT_CASES)>::type;
+#undef HAFF_TEST_RULE_CASES
+#undef HAFF_TEST_THERMOSTAT_CASES
+
+template <class List>
+struct AsGoogleTestTypes;
+template <class... Ts>
+struct AsGoogleTestTypes<TypeList<Ts...>> {
+  using type = ::testing::Types<Ts...>;
+};
+using Cases = AsGoogleTestTypes<AllCases>::type;
 
 }  // namespace haff::md::contracts

@@ -1,7 +1,8 @@
-// Contracts every solver instance keeps, run on each rule and thermostat, on EDMD and on DSMC
-// (solver_cases.hpp): a checkpoint round trip is bit-identical, observers are called exactly at the
-// marks they request, the momentum stays zero through every action of a thermostat that removes
-// the centre of mass, and an ensemble gives the same results on any number of threads.
+// Contracts every solver instance keeps, run on each rule and thermostat, on both engine schemes
+// and on DSMC (solver_cases.hpp, generated from the rule and thermostat lists): a checkpoint round
+// trip is bit-identical, observers are called exactly at the marks they request, the momentum
+// stays zero through every action of a thermostat that removes the centre of mass, and an
+// ensemble gives the same results on any number of threads.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,9 +21,18 @@
 namespace haff::md::contracts {
 namespace {
 
-static_assert(CollisionRule<ConstantRestitution> && CollisionRule<TCModel>);
-static_assert(ThermostatFor<NoThermostat<3>, 3> && ThermostatFor<WhiteNoise<3>, 3> &&
-              ThermostatFor<WhiteNoisePoisson<3>, 3> && ThermostatFor<WhiteNoisePoisson<2>, 2>);
+// Every member of the lists models its concept.
+template <class... Rules>
+constexpr bool all_model_rule(TypeList<Rules...>*) {
+  return (CollisionRule<Rules> && ...);
+}
+template <int D, class... Thermostats>
+constexpr bool all_model_thermostat(TypeList<Thermostats...>*) {
+  return (ThermostatFor<Thermostats, D> && ...);
+}
+static_assert(all_model_rule(static_cast<Rules*>(nullptr)));
+static_assert(all_model_thermostat<2>(static_cast<Thermostats<2>*>(nullptr)) &&
+              all_model_thermostat<3>(static_cast<Thermostats<3>*>(nullptr)));
 
 template <class C>
 class SolverContract : public ::testing::Test {

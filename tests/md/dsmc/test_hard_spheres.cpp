@@ -19,6 +19,7 @@
 #include "md/run/plan.hpp"
 #include "md/stats/blocking.hpp"
 #include "md/stats/running.hpp"
+#include "tests/support/statistics.hpp"
 #include "theory/collision_frequency.hpp"
 #include "theory/second_sonine.hpp"
 #include "theory/sonine.hpp"
@@ -26,6 +27,8 @@
 
 namespace haff::md::dsmc {
 namespace {
+
+using testing::ks_gaussian;
 
 namespace th = haff::theory;
 using stats::RunningStats;
@@ -94,30 +97,6 @@ TEST(HardSpheres, ElasticCollisionFrequencyAndPressureAreEnskogs2D) {
 }
 
 // --- relaxation to Maxwell-Boltzmann ----------------------------------------------------------------
-
-// Kolmogorov-Smirnov p-value for statistic d over m samples [Stephens, J. R. Stat. Soc. B 32, 115
-// (1970), finite-m correction].
-double ks_p_value(double d, std::size_t m) {
-  const double sm = std::sqrt(static_cast<double>(m));
-  const double lambda = (sm + 0.12 + 0.11 / sm) * d;
-  double q = 0;
-  for (int k = 1; k <= 100; ++k) q += 2.0 * (k % 2 ? 1.0 : -1.0) * std::exp(-2.0 * k * k * lambda * lambda);
-  return std::clamp(q, 0.0, 1.0);
-}
-template <int D>
-double ks_gaussian(const View<D>& v, double T) {
-  std::vector<double> c;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int k = 0; k < D; ++k) c.push_back(v.velocity(i)[k]);
-  std::sort(c.begin(), c.end());
-  double d = 0;
-  const double m = static_cast<double>(c.size());
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const double F = gsl_cdf_gaussian_P(c[k], std::sqrt(T));
-    d = std::max({d, std::abs(F - static_cast<double>(k) / m), std::abs(F - static_cast<double>(k + 1) / m)});
-  }
-  return ks_p_value(d, c.size());
-}
 
 // From uniformly distributed components (rejected by the test, p < 1e-10) elastic collisions lead
 // to Maxwell-Boltzmann: after tau = 10 the pooled components pass a Kolmogorov-Smirnov test against

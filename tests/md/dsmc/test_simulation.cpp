@@ -412,18 +412,24 @@ std::string error_of(F f) {
   return "";
 }
 
-TEST(Simulation, BadInputNamesTheKey) {
-  EXPECT_NE(error_of([] { Simulation<3, HardSphereKernel<3>>(maxwellian<3>(10), params(1.3)); }).find("production.r"),
+// The solver words its preconditions by the quantity, not by a configuration key (the configuration
+// layer names the keys before a solver is built).
+TEST(Simulation, BadInputNamesTheQuantity) {
+  EXPECT_NE(error_of([] {
+              Simulation<3, HardSphereKernel<3>>(maxwellian<3>(10), params(1.3));
+            }).find("restitution coefficient r"),
             std::string::npos);
-  EXPECT_NE(error_of([] { Simulation<3, HardSphereKernel<3>>(maxwellian<3>(1), params()); }).find("system.N"),
+  EXPECT_NE(error_of([] { Simulation<3, HardSphereKernel<3>>(maxwellian<3>(1), params()); }).find("particle number N"),
             std::string::npos);
   Parameters p = params();
   p.maxwell_frequency = 0.0;
-  EXPECT_NE(error_of([&] { Simulation<3, MaxwellKernel<3>>(maxwellian<3>(10), p); }).find("dsmc.maxwell_frequency"),
+  EXPECT_NE(error_of([&] {
+              Simulation<3, MaxwellKernel<3>>(maxwellian<3>(10), p);
+            }).find("Maxwell-model collision frequency"),
             std::string::npos);
   p = params();
   p.chi = -1;
-  EXPECT_NE(error_of([&] { Simulation<2, HardSphereKernel<2>>(maxwellian<2>(10), p); }).find("dsmc.chi"),
+  EXPECT_NE(error_of([&] { Simulation<2, HardSphereKernel<2>>(maxwellian<2>(10), p); }).find("contact value chi"),
             std::string::npos);
 }
 

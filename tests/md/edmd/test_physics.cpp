@@ -12,9 +12,14 @@
 
 #include "md/observers/temperature.hpp"
 #include "tests/support/engine_test_support.hpp"
+#include "tests/support/statistics.hpp"
 
 namespace haff::md {
 namespace {
+
+using testing::ks_gaussian;
+using testing::mean_and_se;
+using testing::Stats;
 
 // Contact value of the pair correlation: Carnahan & Starling, J. Chem. Phys. 51, 635 (1969) in
 // 3D; Henderson, Mol. Phys. 30, 971 (1975) in 2D.
@@ -30,19 +35,6 @@ template <int D>
 double enskog_frequency(double n, double phi, double T) {
   const double prefactor = D == 3 ? 4.0 * std::sqrt(std::numbers::pi) : 2.0 * std::sqrt(std::numbers::pi);
   return prefactor * chi<D>(phi) * n * std::sqrt(T);
-}
-
-struct Stats {
-  double mean, se;
-};
-Stats mean_and_se(const std::vector<double>& x) {
-  double m = 0;
-  for (double v : x) m += v;
-  m /= static_cast<double>(x.size());
-  double s2 = 0;
-  for (double v : x) s2 += (v - m) * (v - m);
-  s2 /= static_cast<double>(x.size() - 1);
-  return {m, std::sqrt(s2 / static_cast<double>(x.size()))};
 }
 
 // Elastic equilibrium at packing fraction phi: collision frequency (Enskog) and the virial
@@ -102,29 +94,6 @@ TEST(ElasticEquilibrium, Enskog2DPhi01) {
 }
 TEST(ElasticEquilibrium, Enskog2DPhi03) {
   check_equilibrium<2>(0.3, 2000, 106);
-}
-
-// Kolmogorov-Smirnov p-value for statistic d over m samples [Stephens, J. R. Stat. Soc. B 32,
-// 115 (1970) for the finite-m correction].
-double ks_p_value(double d, std::size_t m) {
-  const double sm = std::sqrt(static_cast<double>(m));
-  const double lambda = (sm + 0.12 + 0.11 / sm) * d;
-  double q = 0;
-  for (int k = 1; k <= 100; ++k) q += 2.0 * (k % 2 ? 1.0 : -1.0) * std::exp(-2.0 * k * k * lambda * lambda);
-  return std::clamp(q, 0.0, 1.0);
-}
-double ks_gaussian(const View<3>& v, double T) {
-  std::vector<double> c;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (int k = 0; k < 3; ++k) c.push_back(v.velocity(i)[k]);
-  std::sort(c.begin(), c.end());
-  double d = 0;
-  const double m = static_cast<double>(c.size());
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const double F = gsl_cdf_gaussian_P(c[k], std::sqrt(T));
-    d = std::max({d, std::abs(F - static_cast<double>(k) / m), std::abs(F - static_cast<double>(k + 1) / m)});
-  }
-  return ks_p_value(d, c.size());
 }
 
 // Start from uniformly distributed components (which the test rejects, p < 1e-10), run elastic

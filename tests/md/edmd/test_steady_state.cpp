@@ -7,10 +7,14 @@
 
 #include "md/thermostats/defaults.hpp"
 #include "tests/support/engine_test_support.hpp"
+#include "tests/support/statistics.hpp"
 #include "theory/closed_form/sonine.hpp"
 
 namespace haff::md {
 namespace {
+
+using testing::mean_and_se;
+using testing::Stats;
 
 namespace defaults = thermostat_defaults;
 
@@ -45,18 +49,6 @@ class SteadyStateMoments final : public Observer<3> {
  private:
   double next_;
 };
-
-struct Stats {
-  double mean, se;
-};
-Stats mean_and_se(const std::vector<double>& x) {
-  double m = 0;
-  for (double v : x) m += v;
-  m /= static_cast<double>(x.size());
-  double s2 = 0;
-  for (double v : x) s2 += (v - m) * (v - m);
-  return {m, std::sqrt(s2 / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()))};
-}
 
 struct SteadyState {
   Stats T, a2;

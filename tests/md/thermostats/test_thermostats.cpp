@@ -9,24 +9,15 @@
 #include "md/observers/temperature.hpp"
 #include "md/thermostats/defaults.hpp"
 #include "tests/support/engine_test_support.hpp"
+#include "tests/support/statistics.hpp"
 
 namespace haff::md {
 namespace {
 
 using testing::expect_identical;
+using testing::mean_and_se;
+using testing::Stats;
 namespace defaults = thermostat_defaults;
-
-struct Stats {
-  double mean, se;
-};
-Stats mean_and_se(const std::vector<double>& x) {
-  double m = 0;
-  for (double v : x) m += v;
-  m /= static_cast<double>(x.size());
-  double s2 = 0;
-  for (double v : x) s2 += (v - m) * (v - m);
-  return {m, std::sqrt(s2 / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()))};
-}
 
 // Checks the total momentum at every kick time (observers run right after the kick).
 class MomentumAtKicks final : public Observer<3> {

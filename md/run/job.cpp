@@ -1,0 +1,110 @@
+#include "md/run/job.hpp"
+
+#include <cmath>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "md/run/checkpoint.hpp"
+
+namespace haff::md::run {
+
+std::string duration_text(double s) {
+  if (!(s >= 0.0) || !std::isfinite(s)) return "?";
+  const auto total = static_cast<long long>(std::llround(s));
+  if (total < 60) return fmt::format("{}s", total);
+  if (total < 3600) return fmt::format("{}m {:02}s", total / 60, total % 60);
+  return fmt::format("{}h {:02}m", total / 3600, (total % 3600) / 60);
+}
+
+std::string progress_text(const config::RunConfig& c, const EnsembleProgress& p) {
+  std::string where;
+  if (!p.running.empty()) {
+    const auto& r = p.running.front();
+    const bool eq = r.phase == Phase::equilibration;
+    std::string clock;
+    if (eq)
+      clock = fmt::format("tau {:.4g}/{:.4g}", r.tau, c.equilibration.tau);
+    else if (c.production.tau_max)
+      clock = fmt::format("tau {:.4g}/{:.4g}", r.tau, *c.production.tau_max);
+    else if (c.production.t_max)
+      clock = fmt::format("t {:.4g}/{:.4g}", r.time, *c.production.t_max);
+    else
+      clock = fmt::format("tau {:.4g}", r.tau);
+    where = fmt::format("{} realisation {}{}  {}  T {:.4g}  ", name(r.phase), r.realisation,
+                        p.running.size() > 1 ? fmt::format(" (+{} running)", p.running.size() - 1) : "", clock,
+                        r.temperature);
+  }
+  return fmt::format("{}{}/{} done  {:.3g} collisions/s  {:.0f}%  ETA {}{}", where, p.finished, p.realisations,
+                     p.collisions_per_s, 100.0 * p.fraction, duration_text(p.eta_s),
+                     p.checkpoint_written ? "  (checkpoint written)" : "");
+}
+
+RunFiles::RunFiles(const config::RunConfig& config, const std::filesystem::path& checkpoint_file, bool with_output,
+                   bool force, bool resuming) {
+  if (with_output) {
+    io::check_file_path(config.output.path, "output.path");
+    output_lock_.emplace(config.output.path, "output.path");
+    io::remove_stray_partials(config.output.path);
+  }
+  io::check_file_path(checkpoint_file, "checkpoint.path");
+  checkpoint_lock_.emplace(checkpoint_file, "checkpoint.path");
+  io::remove_stray_partials(checkpoint_file);
+  if (std::filesystem::exists(config.output.path) && !force)
+    throw RunFileExists(fmt::format("output.path {} exists: pass --force to replace it, or choose another file with -o",
+                                    config.output.path));
+  if (!resuming && std::filesystem::exists(checkpoint_file) && !force)
+    throw RunFileExists(fmt::format(
+        "checkpoint.path {} exists, left by an interrupted run: continue it with `haff run --resume {}`, or pass "
+        "--force to start afresh (it is then replaced)",
+        checkpoint_file.string(), config.checkpoint.path.value_or(checkpoint_file.string())));
+}
+
+std::string keep_finished_work(const config::RunConfig& config, const EnsembleRun& run, const RunOptions& options,
+                               const std::vector<std::int64_t>& assigned,
+                               const std::filesystem::path& checkpoint_file) {
+  try {
+    write_checkpoint(checkpoint_file, checkpoint_of(config, run, options, assigned));
+    return fmt::format(
+        "the finished realisations are kept in the checkpoint {}; once the output can be written, continue with: "
+        "haff run --resume {}",
+        checkpoint_file.string(), checkpoint_file.string());
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    const bool previous = std::filesystem::exists(checkpoint_file, ec);
+    return fmt::format("the checkpoint could not be written either: {}{}", e.what(),
+                       previous ? fmt::format("; the previous checkpoint {} is kept: free space and continue with: "
+                                              "haff run --resume {}",
+                                              checkpoint_file.string(), checkpoint_file.string())
+                                : std::string());
+  }
+}
+
+nlohmann::json run_summary(const EnsembleRun& run, const RunSummaryInputs& in) {
+  std::uint64_t collisions = 0, events = 0, production = 0;
+  for (const auto& [r, t] : run.totals) {
+    collisions += t.collisions;
+    events += t.events;
+    production += t.production_collisions;
+  }
+  const auto& last = run.totals.rbegin()->second;
+  nlohmann::json j;
+  j["collisions"] = collisions;
+  j["events"] = events;
+  j["production_collisions"] = production;
+  j["tau"] = last.tau;
+  j["time"] = last.time;
+  j["T"] = last.temperature;
+  j["wall_s"] = in.wall_s;
+  j["collisions_per_s"] = static_cast<double>(in.collisions_here) / in.wall_s;
+  j["peak_rss_bytes"] = in.peak_rss_bytes;
+  j["realisations"] = run.totals.size();
+  j["last_realisation"] = run.totals.rbegin()->first;
+  j["threads"] = in.threads;
+  j["ranks"] = in.ranks;
+  j["resumed"] = in.resumed;
+  j["output"] = in.output.string();
+  return j;
+}
+
+}  // namespace haff::md::run
