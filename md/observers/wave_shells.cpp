@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace haff::md {
 
 namespace {
@@ -75,7 +77,9 @@ WaveShells make_wave_shells(const std::vector<double>& edges, double sigma, cons
         const double k = length(n, edges);
         if (k <= k_exact * (1.0 + tolerance)) exact.push_back({n, k});
       }
-  if (exact.empty()) throw std::invalid_argument("sampling.structure.exact_k: no wave vector within it");
+  if (exact.empty())
+    throw std::invalid_argument(
+        fmt::format("wave shells: no wave vector of the box lies within exact_k = {} (in units of 2 pi/L)", c.exact_k));
   std::sort(exact.begin(), exact.end(),
             [](const Vector& a, const Vector& b) { return a.k < b.k || (a.k == b.k && a.n < b.n); });
 
