@@ -3,8 +3,10 @@ add_executable(haff
   main.cpp
   commands/bench.cpp
   commands/bench_dsmc.cpp
+  commands/bench_dsmc_study.cpp
   commands/bench_dt_study.cpp
   commands/bench_thermostat.cpp
+  commands/study_pipeline.cpp
   commands/info.cpp
   commands/merge.cpp
   commands/run.cpp

@@ -19,13 +19,14 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands/bench_dsmc.hpp"
+#include "app/commands/bench_dsmc_study.hpp"
 #include "app/commands/bench_dt_study.hpp"
 #include "app/commands/bench_thermostat.hpp"
 #include "app/commands/commands.hpp"
 #include "app/commands/process_stats.hpp"
 #include "md/edmd/instances.hpp"
-#include "md/init/initial_state.hpp"
 #include "md/edmd/windows/instances.hpp"
+#include "md/init/initial_state.hpp"
 
 namespace haff::app {
 
@@ -200,6 +201,7 @@ void register_bench(CLI::App& app) {
   register_bench_thermostat(*bench);
   register_bench_dsmc(*bench);
   register_bench_dt_study(*bench);
+  register_bench_dsmc_study(*bench);
 }
 
 }  // namespace haff::app

@@ -12,6 +12,7 @@
 #include "md/observers/kinetic_energy.hpp"
 #include "md/observers/mean_square_displacement.hpp"
 #include "md/observers/pressure.hpp"
+#include "md/observers/sonine_coefficients.hpp"
 #include "md/observers/structure_factor.hpp"
 #include "md/observers/transverse_correlation.hpp"
 #include "md/observers/velocity_autocorrelation.hpp"
@@ -235,6 +236,9 @@ std::vector<ObservableEntry> build_registry() {
   r.push_back(one_time<VelocityMomentsRecorder>(
       "velocity_moments", "moments of c = v - V (centre-of-mass frame) and the Sonine coefficient a2",
       "length^2 / time^2, length^4 / time^4, 1", {3}, "<c^2>, <c^4>, a2 = d/(d+2) <c^4>/<c^2>^2 - 1"));
+  r.push_back(one_time<SonineCoefficientsRecorder>(
+      "sonine_coefficients", "first two Sonine coefficients of the distribution of c = v - V (centre-of-mass frame)",
+      "1", {2}, "a2 = d/(d+2) <c^4>/<c^2>^2 - 1, a3 = 1 + 3 a2 - d^2/((d+2)(d+4)) <c^6>/<c^2>^3"));
   r.push_back(one_time<PressureRecorder>(
       "pressure",
       "pressure over the interval since the previous sample: kinetic n <T> plus collisional virial / (d V dt) "

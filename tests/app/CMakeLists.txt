@@ -46,5 +46,10 @@ add_test(NAME app.run_resume_missing_checkpoint
 set_tests_properties(app.run_resume_missing_checkpoint PROPERTIES LABELS app
   PASS_REGULAR_EXPRESSION "no_such\\.checkpoint")
 
+# The studies of `haff bench` (dt-study, dsmc-study) at a tiny scale: their JSON keys and grids.
+add_test(NAME app.bench_studies
+         COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench_studies.py $<TARGET_FILE:haff>)
+set_tests_properties(app.bench_studies PROPERTIES LABELS app TIMEOUT 120)
+
 # The fault-injection suite.
 add_subdirectory(faults)
