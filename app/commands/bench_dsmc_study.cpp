@@ -1,5 +1,5 @@
 // `haff bench dsmc-study`: the long DSMC runs behind the tables of docs/dsmc.md, one JSON object
-// per run (bench/dsmc/study_table.sh runs the set, bench/dsmc/study_table.py makes the tables):
+// per run (scripts/dsmc_study.sh runs the set, scripts/dsmc_study_table.py makes the tables):
 //   haff bench dsmc-study hcs  --d 3 --r 0.8 [--N 100000 --tau 2000 --seed 1]
 //       the homogeneous cooling state: a2, a3, the cooling rate per collision
 //   haff bench dsmc-study wn   --d 3 --r 0.8 [--kick global|poisson --noise uniform|gaussian --dt 0.01]

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """`haff bench dt-study` and `haff bench dsmc-study` at a tiny scale: each prints one JSON line per
-run with exactly the keys its readers use (paper/scripts/dt_study.py, bench/dsmc/study_table.py),
+run with exactly the keys its readers use (paper/scripts/dt_study.py, scripts/dsmc_study_table.py),
 on the sampling grids the options ask for, and bad options are refused before any run.
 Usage: bench_studies.py HAFF"""
 import json

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The DSMC runs behind the tables of docs/dsmc.md (`haff bench dsmc-study`; about 10 minutes on one
 # core, one run at a time):
-#   bench/dsmc/study_table.sh [build] > study.jsonl && /usr/bin/python3 bench/dsmc/study_table.py study.jsonl
+#   scripts/dsmc_study.sh [build] > study.jsonl && /usr/bin/python3 scripts/dsmc_study_table.py study.jsonl
 # Cooling runs stop once T has fallen by e^-46 (tau = 46 d / eps, at most 2000): velocities are kept
 # in the lab frame, and the centre-of-mass velocity left by round-off (~1e-18) must stay far below
 # the thermal speed for the thermal velocities to keep their precision (docs/dsmc.md, "Limits").

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Markdown tables of docs/dsmc.md from the JSON lines of bench/dsmc/study_table.sh."""
+"""Markdown tables of docs/dsmc.md from the JSON lines of scripts/dsmc_study.sh (`haff bench dsmc-study`)."""
 import json
 import sys
 
