@@ -24,7 +24,6 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands/study_pipeline.hpp"
-#include "md/config/config.hpp"
 #include "md/config/schema.hpp"
 #include "md/thermostats/defaults.hpp"
 #include "theory/closed_form/sonine.hpp"
