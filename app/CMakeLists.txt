@@ -1,10 +1,11 @@
-# The one command-line tool, `haff`, with subcommands run, theory, validate, bench, merge, info.
+# The one command-line tool, `haff`, with subcommands run, theory, validate, bench, merge, export, info.
 add_executable(haff
   main.cpp
   commands/bench.cpp
   commands/bench_dsmc.cpp
   commands/bench_dt_study.cpp
   commands/bench_thermostat.cpp
+  commands/export.cpp
   commands/info.cpp
   commands/merge.cpp
   commands/run.cpp

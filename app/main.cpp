@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   haff::app::register_validate(app);
   haff::app::register_bench(app);
   haff::app::register_merge(app);
+  haff::app::register_export(app);
 
   // A first word that is neither an option nor a subcommand is a misspelt subcommand; CLI11 would
   // only say that a subcommand is required.

@@ -14,6 +14,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libspdlog-dev librandom123-dev
   python3-matplotlib python3-h5py python3-numpy
+  python3-mdanalysis python3-gsd python3-ase
   clang-format
   chromium
 )

@@ -8,6 +8,8 @@ namespace haff::app {
 void register_info(CLI::App& app);
 void register_run(CLI::App& app);
 void register_merge(CLI::App& app);
+// `haff export` (app/commands/export.cpp).
+void register_export(CLI::App& app);
 // `haff validate` (app/commands/validate.cpp).
 void register_validate(CLI::App& app);
 // `haff theory` and its subcommands (app/commands/theory*.cpp).

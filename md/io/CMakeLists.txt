@@ -9,4 +9,7 @@ target_sources(haff_md_io PRIVATE
   provenance.cpp
   h5md.cpp
   merge.cpp
+  snapshot_file.cpp
+  export_xyz.cpp
+  export_gsd.cpp
 )

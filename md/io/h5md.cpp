@@ -10,6 +10,7 @@
 #include "haff/version.hpp"
 #include "md/config/load.hpp"
 #include "md/config/serialise.hpp"
+#include "md/io/h5md_units.hpp"
 
 namespace haff::md::io {
 
@@ -88,10 +89,74 @@ void write_attributes(const h5::Group& g, const std::vector<std::pair<std::strin
   for (const auto& [k, v] : attributes) g.set_attribute(k, std::string_view(v));
 }
 
+// How a particle group is laid out: H5MD allows both forms of the box edges.
+struct SnapshotLayout {
+  bool units = true;         // H5MD unit attributes (reduced) on time, position, velocity, edges
+  bool edge_matrix = false;  // box/edges/value[F][d][d] (diagonal) instead of [F][d]
+};
+
+// One H5MD particle group of snapshots: its step, time, tau, position, velocity and box edges.
+struct SnapshotGroup {
+  h5::Dataset step, time, tau, position, velocity, edges;
+  bool edge_matrix = false;
+
+  // Creates `path` with its box, the series empty. Step and time are written once, under
+  // position, and linked from velocity and box/edges (H5MD shares them by hard links).
+  static SnapshotGroup create(const h5::Group& root, const std::string& path, std::int64_t realisation, std::size_t N,
+                              std::size_t d, SnapshotLayout layout) {
+    SnapshotGroup s;
+    s.edge_matrix = layout.edge_matrix;
+    const auto all = root.create_group(path);
+    all.set_attribute("realisation", realisation);
+    const auto box = all.create_group("box");
+    box.set_attribute("dimension", static_cast<std::int64_t>(d));
+    box.set_attribute("boundary", std::vector<std::string>(d, "periodic"));
+    const auto pos = all.create_group("position");
+    s.step = pos.create_series<std::int64_t>("step", {});
+    s.time = pos.create_series<double>("time", {});
+    s.tau = pos.create_series<double>("tau", {});
+    s.position = pos.create_series<double>("value", {N, d});
+    const auto vel = all.create_group("velocity");
+    s.velocity = vel.create_series<double>("value", {N, d});
+    for (const char* name : {"step", "time", "tau"}) {
+      all.hard_link(std::string("position/") + name, std::string("velocity/") + name);
+      if (std::string(name) != "tau") all.hard_link(std::string("position/") + name, std::string("box/edges/") + name);
+    }
+    s.edges = layout.edge_matrix ? all.create_series<double>("box/edges/value", {d, d})
+                                 : all.create_series<double>("box/edges/value", {d});
+    if (layout.units) {
+      s.time.set_attribute("unit", units::time);
+      s.position.set_attribute("unit", units::length);
+      s.velocity.set_attribute("unit", units::velocity);
+      s.edges.set_attribute("unit", units::length);
+    }
+    return s;
+  }
+
+  void append(std::int64_t step_, double time_, double tau_, std::span<const double> position_,
+              std::span<const double> velocity_, const std::vector<double>& box_edges) const {
+    step.append<std::int64_t>(std::span<const std::int64_t>(&step_, 1));
+    time.append<double>(std::span<const double>(&time_, 1));
+    tau.append<double>(std::span<const double>(&tau_, 1));
+    position.append<double>(position_);
+    velocity.append<double>(velocity_);
+    if (!edge_matrix) {
+      edges.append<double>(box_edges);
+      return;
+    }
+    const std::size_t d = box_edges.size();
+    std::vector<double> matrix(d * d, 0.0);
+    for (std::size_t a = 0; a < d; ++a) matrix[a * d + a] = box_edges[a];
+    edges.append<double>(matrix);
+  }
+};
+
 }  // namespace
 
+// /particles/all in reduced units, and for 3D runs its twin for MDAnalysis (see mdanalysis_group).
 struct H5mdWriter::Snapshots {
-  h5::Dataset step, time, tau, position, velocity, edges;
+  SnapshotGroup all;
+  std::optional<SnapshotGroup> mdanalysis;
 };
 
 H5mdWriter::H5mdWriter(const config::RunConfig& config, Provenance provenance, bool force)
@@ -112,6 +177,9 @@ H5mdWriter::H5mdWriter(const config::RunConfig& config, Provenance provenance, A
   const auto creator = h5md.create_group("creator");
   creator.set_attribute("name", "haff");
   creator.set_attribute("version", haff::version);
+  const auto unit_module = h5md.create_group("modules/units");
+  unit_module.set_attribute("version", std::span<const std::int64_t>(std::vector<std::int64_t>{1, 0}));
+  unit_module.set_attribute("system", units::system);
 
   const auto parameters = root.create_group("parameters");
   parameters.write_string("config_toml", config::to_toml(config_));
@@ -130,40 +198,25 @@ void H5mdWriter::append_snapshot(std::int64_t step, double time, double tau, std
   if (!snapshots_) {
     const auto root = file_.root();
     if (root.exists("particles")) throw Error("particles/all was already copied into " + path().string());
-    const auto all = root.create_group("particles/all");
-    all.set_attribute("realisation", config_.ensemble.first);
-    const auto box = all.create_group("box");
-    box.set_attribute("dimension", static_cast<std::int64_t>(d));
-    box.set_attribute("boundary", std::vector<std::string>(d, "periodic"));
     auto s = std::make_unique<Snapshots>();
-    const auto pos = all.create_group("position");
-    s->step = pos.create_series<std::int64_t>("step", {});
-    s->time = pos.create_series<double>("time", {});
-    s->tau = pos.create_series<double>("tau", {});
-    s->position = pos.create_series<double>("value", {N, d});
-    const auto vel = all.create_group("velocity");
-    s->velocity = vel.create_series<double>("value", {N, d});
-    // H5MD: box/edges and the other elements share position's step and time, by hard links.
-    for (const char* name : {"step", "time", "tau"}) {
-      all.hard_link(std::string("position/") + name, std::string("velocity/") + name);
-      if (std::string(name) != "tau") all.hard_link(std::string("position/") + name, std::string("box/edges/") + name);
-    }
-    s->edges = all.create_series<double>("box/edges/value", {d});
+    const auto realisation = config_.ensemble.first;
+    s->all = SnapshotGroup::create(root, "particles/all", realisation, N, d, {});
+    if (d == 3)
+      s->mdanalysis = SnapshotGroup::create(root, std::string("particles/") + mdanalysis_group, realisation, N, d,
+                                            {.units = false, .edge_matrix = true});
     snapshots_ = std::move(s);
   }
-  snapshots_->step.append<std::int64_t>(std::span<const std::int64_t>(&step, 1));
-  snapshots_->time.append<double>(std::span<const double>(&time, 1));
-  snapshots_->tau.append<double>(std::span<const double>(&tau, 1));
-  snapshots_->position.append<double>(position);
-  snapshots_->velocity.append<double>(velocity);
   const auto edges = config_.system.box_edges();
-  snapshots_->edges.append<double>(edges);
+  snapshots_->all.append(step, time, tau, position, velocity, edges);
+  if (snapshots_->mdanalysis) snapshots_->mdanalysis->append(step, time, tau, position, velocity, edges);
 }
 
 void H5mdWriter::copy_particles_from(const std::filesystem::path& other) {
   if (snapshots_) throw Error("cannot copy particles into " + path().string() + ": it has snapshots already");
   const auto source = h5::File::open(other);
-  if (source.root().is_group("particles/all")) source.root().copy("particles/all", file_.root(), "particles/all");
+  if (!source.root().is_group("particles")) return;
+  const auto particles = source.root().open_group("particles");
+  for (const auto& group : particles.children()) particles.copy(group, file_.root(), "particles/" + group);
 }
 
 void H5mdWriter::write_results(const EnsembleResults& results) {
@@ -183,7 +236,7 @@ void H5mdWriter::write_results(const EnsembleResults& results) {
       if (s.step.size() != n)
         throw Error(fmt::format("observable {}: {} steps for {} samples", s.name, s.step.size(), n));
       g.write("step", s.step);
-      g.write("time", other);
+      g.write("time", other).set_attribute("unit", units::time);
       g.write("tau", s.grid);
     } else {
       // In the t clock the collision count differs between realisations: step is the ensemble
@@ -191,7 +244,7 @@ void H5mdWriter::write_results(const EnsembleResults& results) {
       std::vector<std::int64_t> step(n);
       for (std::size_t i = 0; i < n; ++i) step[i] = std::isnan(other[i]) ? -1 : std::llround(other[i] * half_N);
       g.write("step", step);
-      g.write("time", s.grid);
+      g.write("time", s.grid).set_attribute("unit", units::time);
       g.write("tau", other);
     }
     write_summary(g, s.values, dims({n}, s.value_shape), per_realisation);

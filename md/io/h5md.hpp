@@ -3,9 +3,11 @@
 // applies; docs/output.md describes the layout. One file per run, written atomically.
 //
 //   /h5md                      version [1, 1]; author/name; creator/name, creator/version
+//   /h5md/modules/units        version [1, 0], system = "reduced" (md/io/h5md_units.hpp)
 //   /particles/all             snapshots of the first realisation (when output.snapshots is set):
 //       box                    dimension, boundary = periodic; edges/{step, time, value}
-//       position, velocity     {step, time, tau, value [frames][N][d]}
+//       position, velocity     {step, time, tau, value [frames][N][d]}, with H5MD unit attributes
+//   /particles/MDAnalysis      3D runs: the same snapshots, box/edges/value [frames][3][3], no units
 //   /observables/<name>        one-time series on the tau grid: step, time, tau, value, error, count,
 //                              and per realisation value_per_realisation, time_per_realisation, realisation
 //   /observables/t_grid/<name> the same on the t grid (tau_per_realisation instead)
@@ -29,6 +31,13 @@ namespace haff::md::io {
 
 class H5mdWriter {
  public:
+  // The particle group MDAnalysis reads: its H5MD reader (2.x) opens the first group under
+  // /particles, in name order, and needs what /particles/all cannot give without changing it:
+  // box edges as 3 x 3 matrices (it reads a d-vector as an invalid box) and no unit strings it
+  // does not know (it refuses the reduced units). So 3D runs write the same snapshots a second
+  // time under this name, which sorts before "all"; docs/output.md says more.
+  static constexpr const char* mdanalysis_group = "MDAnalysis";
+
   // Creates config.output.path under a temporary name (refusing an existing file unless `force`),
   // and writes /h5md and the resolved configuration at once. The provenance is completed and
   // written at commit().

@@ -48,3 +48,14 @@ set_tests_properties(app.run_resume_missing_checkpoint PROPERTIES LABELS app
 
 # The fault-injection suite.
 add_subdirectory(faults)
+
+# Files other tools open: MDAnalysis's H5MD reader against h5py, frame by frame.
+add_test(NAME app.h5md_mdanalysis
+         COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/h5md_mdanalysis.py $<TARGET_FILE:haff>
+                 ${CMAKE_CURRENT_BINARY_DIR}/h5md_mdanalysis)
+set_tests_properties(app.h5md_mdanalysis PROPERTIES LABELS app TIMEOUT 120)
+# `haff export` to extended XYZ and GSD, read back by ASE and the gsd package.
+add_test(NAME app.export_formats
+         COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/export_formats.py $<TARGET_FILE:haff>
+                 ${CMAKE_CURRENT_BINARY_DIR}/export_formats)
+set_tests_properties(app.export_formats PROPERTIES LABELS app TIMEOUT 120)

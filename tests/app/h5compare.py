@@ -28,13 +28,16 @@ def config(f, ignore=("output", "checkpoint")):
     return c
 
 
-def differences(path_a, path_b):
-    """The list of differences between two files (empty when they hold the same result)."""
+def differences(path_a, path_b, allow_added=False):
+    """The list of differences between two files (empty when they hold the same result). With
+    allow_added, datasets that only the second file has are no difference (a layout that has
+    grown since the first was written); every dataset of the first must still be there."""
     problems = []
     with h5py.File(path_a, "r") as a, h5py.File(path_b, "r") as b:
         da, db = datasets(a), datasets(b)
-        if sorted(da) != sorted(db):
-            problems.append(f"different datasets: {sorted(set(da) ^ set(db))}")
+        missing, added = sorted(set(da) - set(db)), sorted(set(db) - set(da))
+        if missing or (added and not allow_added):
+            problems.append(f"different datasets: {missing + added}")
         for name in sorted(set(da) & set(db)):
             x, y = np.asarray(da[name]), np.asarray(db[name])
             if x.dtype != y.dtype or x.shape != y.shape or x.tobytes() != y.tobytes():

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Restructuring and refactoring must not change any result: each configuration in configs/ is run
 with today's haff and compared, science datasets bit for bit (tests/app/h5compare.py), with the
-file the same fixed-seed run wrote before (data/reference/regression/<name>.h5.gz). Provenance and
-timestamps are not compared. A deliberate change of the dynamics regenerates the references with
-`compare_outputs.py HAFF WORKDIR --write` and says why in the commit message.
+file the same fixed-seed run wrote before (data/reference/regression/<name>.h5.gz). Provenance,
+timestamps and attributes are not compared; datasets the reference lacks are allowed. A deliberate
+change of the dynamics regenerates the references with `compare_outputs.py HAFF WORKDIR --write`
+and says why in the commit message.
 Usage: compare_outputs.py HAFF WORKDIR [--write]"""
 import glob
 import gzip
@@ -56,7 +57,9 @@ for cfg in configs:
     expected = os.path.join(work, name + ".reference.h5")
     with gzip.open(reference, "rb") as src, open(expected, "wb") as dst:
         shutil.copyfileobj(src, dst)
-    problems = [p for p in differences(expected, out) if p != "the configurations differ"]
+    # Datasets added to the layout since the reference was written may appear (e.g. the
+    # MDAnalysis particle group); every reference dataset must be there with the same bits.
+    problems = [p for p in differences(expected, out, allow_added=True) if p != "the configurations differ"]
     with h5py.File(expected, "r") as a, h5py.File(out, "r") as b:
         problems += missing_or_changed(config(a), config(b))
     for p in problems:

@@ -1,0 +1,163 @@
+#!/usr/bin/python3
+"""`haff export FILE --format xyz|gsd`: the snapshots of fixed-seed runs (3D and 2D) exported and
+read back by the other tools' own readers (ASE's extended-XYZ reader, the gsd package's HOOMD
+reader) and compared with the HDF5 file; and bad input refused with a clear message.
+Usage: export_formats.py HAFF WORKDIR"""
+import os
+import shutil
+import subprocess
+import sys
+import warnings
+
+import h5py
+import numpy as np
+
+warnings.simplefilter("ignore", DeprecationWarning)
+import ase.io  # noqa: E402
+import gsd.hoomd  # noqa: E402
+
+haff, work = sys.argv[1:3]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+config = os.path.join(work, "gas.toml")
+with open(config, "w") as f:
+    f.write("""
+[system]
+N = 200
+n = 0.05
+seed = 11
+[equilibration]
+tau = 5.0
+[production]
+r = 0.8
+tau_max = 4.0
+[sampling]
+observables = ["time", "temperature"]
+tau_w = []
+[sampling.tau]
+spacing = "linear"
+start = 0.0
+points = 5
+[ensemble]
+realisations = 1
+[output]
+snapshots = [0.0, 2.0, 4.0]
+""")
+failures = []
+
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+
+
+def haff_run(*args):
+    return subprocess.run([haff, *args], capture_output=True, text=True)
+
+
+def run(name, *sets):
+    out = os.path.join(work, name)
+    args = ["run", config, "-o", out]
+    for s in sets:
+        args += ["--set", s]
+    p = haff_run(*args)
+    if p.returncode != 0:
+        sys.exit(f"haff {' '.join(args)} exited {p.returncode}:\n{p.stderr}")
+    return out
+
+
+def wrap(x, L):
+    """haff's wrap into [0, L): the same arithmetic, so the same doubles."""
+    y = x - L * np.floor(x / L)
+    return np.where(y < L, y, 0.0)
+
+
+def stored(path):
+    with h5py.File(path, "r") as f:
+        a = f["particles/all"]
+        return {k: a[p][()] for k, p in (("x", "position/value"), ("v", "velocity/value"),
+                                         ("L", "box/edges/value"), ("time", "position/time"),
+                                         ("tau", "position/tau"), ("step", "position/step"))}
+
+
+def check_xyz(h5, d):
+    s = stored(h5)
+    p = haff_run("export", h5, "--format", "xyz")
+    xyz = h5[:-3] + ".xyz"
+    check(p.returncode == 0 and os.path.exists(xyz), f"export xyz ({d}D): {p.stderr}")
+    frames = ase.io.read(xyz, index=":", format="extxyz")
+    check(len(frames) == 3, f"ASE reads {len(frames)} frames from the {d}D XYZ file, expected 3")
+    for i, atoms in enumerate(frames):
+        L = s["L"][i]
+        x = np.zeros((200, 3))
+        x[:, :d] = wrap(s["x"][i], L)
+        v = np.zeros((200, 3))
+        v[:, :d] = s["v"][i]
+        check(np.array_equal(atoms.get_positions(), x), f"{d}D XYZ frame {i}: positions")
+        check(np.array_equal(atoms.arrays["velo"], v), f"{d}D XYZ frame {i}: velocities")
+        cell = np.diag(atoms.cell.array)
+        check(np.array_equal(cell[:d], L) and np.count_nonzero(atoms.cell.array - np.diag(cell)) == 0,
+              f"{d}D XYZ frame {i}: cell {atoms.cell.array}")
+        check(list(atoms.pbc) == [True, True, d == 3], f"{d}D XYZ frame {i}: pbc {atoms.pbc}")
+        check(atoms.info["Time"] == s["time"][i] and atoms.info["tau"] == s["tau"][i]
+              and atoms.info["step"] == s["step"][i], f"{d}D XYZ frame {i}: time, tau, step {atoms.info}")
+        check(np.all(atoms.arrays["radius"] == 0.5), f"{d}D XYZ frame {i}: radius sigma/2")
+    # Existing files are kept unless --force.
+    p = haff_run("export", h5, "--format", "xyz")
+    check(p.returncode == 1 and "exists" in p.stderr, f"existing XYZ refused: {p.stderr}")
+    check(haff_run("export", h5, "--format", "xyz", "--force").returncode == 0, "--force replaces")
+
+
+def check_gsd(h5, d):
+    s = stored(h5)
+    out = os.path.join(work, f"out{d}.gsd")
+    p = haff_run("export", h5, "--format", "gsd", "-o", out)
+    check(p.returncode == 0, f"export gsd ({d}D): {p.stderr}")
+    with gsd.hoomd.open(out, "rb") as t:
+        check(len(t) == 3, f"gsd reads {len(t)} frames from the {d}D file, expected 3")
+        for i, frame in enumerate(t):
+            L = s["L"][i]
+            x = np.zeros((200, 3), dtype=np.float32)
+            x[:, :d] = (wrap(s["x"][i], L) - 0.5 * L).astype(np.float32)
+            v = np.zeros((200, 3), dtype=np.float32)
+            v[:, :d] = s["v"][i].astype(np.float32)
+            image = np.zeros((200, 3), dtype=np.int32)
+            image[:, :d] = np.floor(s["x"][i] / L)
+            check(frame.particles.N == 200, f"{d}D GSD frame {i}: N")
+            check(np.array_equal(frame.particles.position, x), f"{d}D GSD frame {i}: positions")
+            check(np.array_equal(frame.particles.velocity, v), f"{d}D GSD frame {i}: velocities")
+            check(np.array_equal(frame.particles.image, image), f"{d}D GSD frame {i}: images")
+            box = np.array([*L, *([1.0] if d == 2 else []), 0, 0, 0], dtype=np.float32)
+            check(np.array_equal(frame.configuration.box, box), f"{d}D GSD frame {i}: box {frame.configuration.box}")
+            check(frame.configuration.dimensions == d, f"{d}D GSD frame {i}: dimensions")
+            check(frame.configuration.step == s["step"][i], f"{d}D GSD frame {i}: step")
+            check(frame.log["haff/time"][0] == s["time"][i] and frame.log["haff/tau"][0] == s["tau"][i],
+                  f"{d}D GSD frame {i}: time and tau")
+            check(frame.particles.types == ["A"] and np.all(frame.particles.diameter == 1.0),
+                  f"{d}D GSD frame {i}: types and diameters")
+
+
+spheres = run("spheres.h5")
+disks = run("disks.h5", "system.d=2")
+for h5, d in ((spheres, 3), (disks, 2)):
+    check_xyz(h5, d)
+    check_gsd(h5, d)
+
+# Bad input: each refused with exit status 1 and a message naming the problem, no file written.
+missing = os.path.join(work, "missing.h5")
+p = haff_run("export", missing, "--format", "xyz")
+check(p.returncode == 1 and "no such file" in p.stderr, f"missing file: {p.stderr}")
+bare = run("bare.h5", "output.snapshots=[]")
+p = haff_run("export", bare, "--format", "gsd")
+check(p.returncode == 1 and "no particle snapshots" in p.stderr and "output.snapshots" in p.stderr,
+      f"file without snapshots: {p.stderr}")
+check(not os.path.exists(bare[:-3] + ".gsd"), "no GSD file after a refusal")
+p = haff_run("export", spheres, "--format", "pdb")
+check(p.returncode == 1 and "--format" in p.stderr and "xyz, gsd" in p.stderr, f"unknown format: {p.stderr}")
+p = haff_run("export", config, "--format", "xyz", "-o", os.path.join(work, "c.xyz"))
+check(p.returncode == 1 and "gas.toml" in p.stderr, f"not an HDF5 file: {p.stderr}")
+
+if failures:
+    print("FAILED:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("haff export: XYZ and GSD read back by ASE and gsd: all checks passed")
