@@ -32,3 +32,5 @@ add_subdirectory(validation)
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(bench)
+
+include(HaffInstall)

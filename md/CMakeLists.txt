@@ -9,7 +9,7 @@
 # core free of the upper layers.
 add_library(haff_md_core)
 add_library(haff::md_core ALIAS haff_md_core)
-target_include_directories(haff_md_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(haff_md_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 add_dependencies(haff_md_core haff_git_commit)
 target_link_libraries(haff_md_core
   PUBLIC Random123::Random123 fmt::fmt Threads::Threads

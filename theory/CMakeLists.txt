@@ -18,7 +18,7 @@ add_library(haff_theory
   structure.cpp
 )
 add_library(haff::theory ALIAS haff_theory)
-target_include_directories(haff_theory PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(haff_theory PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>)
 target_link_libraries(haff_theory
   PUBLIC fmt::fmt
   PRIVATE haff::build_flags GSL::gsl SUNDIALS::cvode Eigen3::Eigen)

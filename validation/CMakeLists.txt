@@ -16,7 +16,7 @@ add_library(haff_validation
   synthetic.cpp
 )
 add_library(haff::validation ALIAS haff_validation)
-target_include_directories(haff_validation PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(haff_validation PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>)
 target_link_libraries(haff_validation
   PUBLIC haff::md haff::theory nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
   PRIVATE haff::build_flags fmt::fmt GSL::gsl)

@@ -13,6 +13,10 @@ Environment (all optional; `make figures VAR=value` passes them through):
   FORCE=1        re-run a run whose cached output or checkpoint has another configuration
   PAPER_OUT      cache root instead of out/paper;  PAPER_FIGURES  figure directory instead of out/figures
   PAPER_PROTOCOL protocol file instead of paper/protocol.toml;  HAFF  the haff binary
+  MPI=K          run each `haff run` across K ranks (mpirun -np K); the files are the same bit for bit
+  LAUNCHER="..." the same with any launcher, e.g. LAUNCHER="srun -n 8" (not with MPI)
+  CONFIGS_ONLY=1 write every run's configuration to the cache directory and stop (for a job array:
+                 paper/README.md, "On a cluster")
 """
 
 from __future__ import annotations
@@ -97,6 +101,7 @@ def main() -> int:
     with_dsmc = None if dsmc_env == "" else dsmc_env == "1"
     force = os.environ.get("FORCE", "") == "1"
     scale = proto.scale_of(protocol, scale_name, realisations=R, threads=threads, tau_max=tau_max)
+    launcher = runner.launcher_from_env(os.environ, haff)
 
     tag = scale_name + (f"-R{R}" if R else "") + (f"-tau{tau_max:g}" if tau_max else "")
     out_root = Path(os.environ.get("PAPER_OUT", REPO / "out" / "paper"))
@@ -113,12 +118,18 @@ def main() -> int:
     runner.say(f"SCALE={scale_name}: N = {scale.N:,}, {scale.realisations} realisations, tau_max = {scale.tau_max:g}, "
                f"r = {sorted({run.r for run in plan})}, {len(plan)} runs; results in {out_dir}, figures in {fig_dir}")
 
+    if os.environ.get("CONFIGS_ONLY", "") == "1":
+        for run in plan:
+            print(runner.write_config(run, out_dir))
+        runner.say(f"CONFIGS_ONLY=1: wrote {len(plan)} configurations to {out_dir}; nothing run")
+        return 0
+
     # 1. simulations (cached)
     log: dict = {}
     paths = {}
     for k, run in enumerate(plan, 1):
         runner.say(f"[{k}/{len(plan)}] {run.name}")
-        paths[run.name] = runner.ensure(run, haff, out_dir, force, log)
+        paths[run.name] = runner.ensure(run, haff, out_dir, force, log, launcher)
     sim_done = time.monotonic()
 
     # 2. results and the shared-state check

@@ -15,3 +15,10 @@ set_tests_properties(app.paper_controls_valid PROPERTIES LABELS app TIMEOUT 60)
 add_test(NAME app.paper_analysis
          COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_analysis.py ${CMAKE_SOURCE_DIR}/paper/scripts)
 set_tests_properties(app.paper_analysis PROPERTIES LABELS app TIMEOUT 60)
+# `make figures MPI=2` at SCALE=test equals the threads-only pipeline bit for bit; skipped (exit
+# 77, reported as skipped, never as passed) when haff has no MPI or mpirun is absent.
+add_test(NAME app.paper_figures_mpi
+         COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures_mpi.py
+                 ${CMAKE_SOURCE_DIR}/paper/make_figures.sh $<TARGET_FILE:haff>
+                 ${CMAKE_CURRENT_BINARY_DIR}/paper_figures_mpi)
+set_tests_properties(app.paper_figures_mpi PROPERTIES LABELS app TIMEOUT 300 PROCESSORS 2 SKIP_RETURN_CODE 77)
