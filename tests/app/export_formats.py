@@ -15,6 +15,7 @@ import numpy as np
 warnings.simplefilter("ignore", DeprecationWarning)
 import ase.io  # noqa: E402
 import gsd.hoomd  # noqa: E402
+import MDAnalysis  # noqa: E402
 
 haff, work = sys.argv[1:3]
 shutil.rmtree(work, ignore_errors=True)
@@ -135,6 +136,14 @@ def check_gsd(h5, d):
                   f"{d}D GSD frame {i}: time and tau")
             check(frame.particles.types == ["A"] and np.all(frame.particles.diameter == 1.0),
                   f"{d}D GSD frame {i}: types and diameters")
+    if d == 3:
+        # MDAnalysis reads GSD too, also for files whose /observables it cannot (docs/output.md).
+        u = MDAnalysis.Universe(out)
+        check(len(u.trajectory) == 3, f"MDAnalysis reads {len(u.trajectory)} GSD frames")
+        for i, ts in enumerate(u.trajectory):
+            x = (wrap(s["x"][i], s["L"][i]) - 0.5 * s["L"][i]).astype(np.float32)
+            check(np.array_equal(ts.positions, x), f"MDAnalysis GSD frame {i}: positions")
+            check(np.array_equal(ts.dimensions[:3], s["L"][i].astype(np.float32)), f"MDAnalysis GSD frame {i}: box")
 
 
 spheres = run("spheres.h5")
