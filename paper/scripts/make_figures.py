@@ -38,6 +38,7 @@ import figures  # noqa: E402
 import protocol as proto  # noqa: E402
 import report  # noqa: E402
 import runs as runner  # noqa: E402
+import snapshot  # noqa: E402
 from theory import Theory  # noqa: E402
 
 REPO = HERE.parent.parent
@@ -115,21 +116,26 @@ def main() -> int:
     fig_dir.mkdir(parents=True, exist_ok=True)
 
     plan = proto.runs(protocol, scale, out_dir, only_r=only_r, free_cooling=free_cooling, dsmc=with_dsmc)
+    pictures = proto.picture_runs(protocol, scale, out_dir)
     runner.say(f"SCALE={scale_name}: N = {scale.N:,}, {scale.realisations} realisations, tau_max = {scale.tau_max:g}, "
                f"r = {sorted({run.r for run in plan})}, {len(plan)} runs; results in {out_dir}, figures in {fig_dir}")
 
     if os.environ.get("CONFIGS_ONLY", "") == "1":
-        for run in plan:
+        for run in plan + pictures:
             print(runner.write_config(run, out_dir))
-        runner.say(f"CONFIGS_ONLY=1: wrote {len(plan)} configurations to {out_dir}; nothing run")
+        runner.say(f"CONFIGS_ONLY=1: wrote {len(plan) + len(pictures)} configurations to {out_dir}; nothing run")
         return 0
 
     # 1. simulations (cached)
     log: dict = {}
     paths = {}
     for k, run in enumerate(plan, 1):
-        runner.say(f"[{k}/{len(plan)}] {run.name}")
+        runner.say(f"[{k}/{len(plan) + len(pictures)}] {run.name}")
         paths[run.name] = runner.ensure(run, haff, out_dir, force, log, launcher)
+    picture_paths = {}
+    for k, run in enumerate(pictures, len(plan) + 1):
+        runner.say(f"[{k}/{len(plan) + len(pictures)}] {run.name} (pictures of the gas)")
+        picture_paths[run.kind] = runner.ensure(run, haff, out_dir, force, log, launcher)
     sim_done = time.monotonic()
 
     # 2. results and the shared-state check
@@ -187,6 +193,14 @@ def main() -> int:
     made += figures.fig_rates(numbers["rates"]["early"]["table"], meta, fig_dir, str(list(windows["early"])))
     if dsmc:
         made += figures.fig_edmd_vs_dsmc(heated, dsmc, meta, fig_dir)
+    # Pictures of the gas: both drawn with the same colour scales, the same slab and cell size.
+    for kind, stem, what in (("picture_free", "figS4_gas_free_cooling", "free cooling"),
+                             ("picture_heated", "figS5_gas_heated", "heated (white noise)")):
+        if kind in picture_paths:
+            c = next(run.config for run in pictures if run.kind == kind)
+            made += snapshot.draw(picture_paths[kind], fig_dir / stem,
+                                  title=f"{what}: N = {c['system']['N']:,}, n = {c['system']['n']:g}, "
+                                        f"r = {c['production']['r']:g}, tau = {c['production']['tau_max']:g}")
     for p in made:
         if p.suffix == ".png":
             runner.say(f"  wrote {p.relative_to(fig_dir.parent) if fig_dir.parent in p.parents else p}")

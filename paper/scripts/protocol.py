@@ -125,6 +125,34 @@ def runs(protocol: dict, scale: Scale, out_dir: Path, only_r: list[float] | None
     return out
 
 
+def picture_runs(protocol: dict, scale: Scale, out_dir: Path) -> list[Run]:
+    """The two runs the pictures of the gas are drawn from ([pictures] of paper/protocol.toml, with
+    the scale's `pictures` table overriding N and tau_max): free cooling and heated, one
+    realisation each of the same gas, its last snapshot at tau_max."""
+    p = dict(protocol.get("pictures", {}))
+    if not p:
+        return []
+    p.update(protocol["scales"][scale.name].get("pictures", {}))
+    base = protocol["run"]
+    out: list[Run] = []
+    for kind in ("picture_free", "picture_heated"):
+        tau_max = float(p["tau_max"])
+        c = {
+            "system": {"d": 3, "N": int(p["N"]), "n": float(p["n"]), "sigma": base["system"]["sigma"],
+                       "mass": base["system"]["mass"], "seed": int(p["seed"])},
+            "initial": dict(base["initial"]),
+            "equilibration": {"tau": float(p["equilibration_tau"])},
+            "production": {"rule": "constant", "r": float(p["r"]), "tau_max": tau_max},
+            "thermostat": ({"kind": "white_noise", "A": float(p["A"]), "noise": base["thermostat"]["noise"]}
+                           if kind == "picture_heated" else {"kind": "none"}),
+            "sampling": {"observables": ["time", "temperature"], "tau_w": []},
+            "ensemble": {"realisations": 1, "first": 0, "threads": 1},
+            "output": {"snapshots": [tau_max], "path": str(out_dir / f"{kind}.h5")},
+        }
+        out.append(Run(name=kind, kind=kind, r=float(p["r"]), config=c))
+    return out
+
+
 def _value(v) -> str:
     if isinstance(v, bool):
         return "true" if v else "false"

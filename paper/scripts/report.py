@@ -41,6 +41,14 @@ CAPTIONS = {
     "the heated protocol (open triangles), with the "
     "theory (lines; on the right the same fit applied to the theory curves). Errors: jackknife over "
     "realisations.",
+    "figS4_gas_free_cooling": "Supplementary Fig. S4. A picture of the gas cooling freely beyond the shear "
+    "instability's critical length ([pictures] of paper/protocol.toml): left, the particles of a slab "
+    "|z − L/2| < L/16 coloured by their speed in units of the thermal speed; right, the slab's density on a "
+    "mesh of cells about two mean free paths wide (relative to its mean) and each cell's mean velocity. "
+    "Coherent flows (vortices) and dense and dilute regions (clusters) have grown from the homogeneous start.",
+    "figS5_gas_heated": "Supplementary Fig. S5. The same gas in the same box, heated by white noise at its "
+    "steady temperature, drawn with the same scales: homogeneous, the cell velocities only the noise of "
+    "a few particles per cell.",
     "figS3_edmd_vs_dsmc": "Supplementary Fig. S3. C̄ of EDMD over C̄ of DSMC (the same heated protocol, "
     "molecular chaos exact, the same χ), minus 1, against the lag for each waiting time; bands: ±1 standard "
     "error of the two independent ensembles combined. Zero is molecular chaos; the Sonine truncation of the "

@@ -26,7 +26,8 @@ if shutil.which("mpirun") is None:
 shutil.rmtree(work, ignore_errors=True)
 work.mkdir(parents=True)
 
-# One heated run and its free-cooling companion (R=0.9, no DSMC) keeps the test short.
+# One heated run and its free-cooling companion (R=0.9, no DSMC) and the pictures' two runs keep
+# the test short.
 base = {"HAFF": str(haff), "R": "0.9", "DSMC": "0", "FREE": "1", "THREADS": "1"}
 
 
@@ -50,8 +51,9 @@ pipeline("threads")
 log = pipeline("ranks", MPI="2")
 failures = []
 runs = sorted((work / "threads" / "out").rglob("*.h5"))
-if len(runs) != 2:
-    failures.append(f"expected 2 runs (heated and free cooling at r = 0.9), found {[p.name for p in runs]}")
+if len(runs) != 4:
+    failures.append(f"expected 4 runs (heated and free cooling at r = 0.9, the two pictures' runs), found "
+                    f"{[p.name for p in runs]}")
 for one in runs:
     other = work / "ranks" / "out" / one.relative_to(work / "threads" / "out")
     if not other.exists():
