@@ -318,7 +318,8 @@ def errata_items() -> list[str]:
 def image(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
     cap = CAPTIONS.get(path.stem, path.stem)
-    return (f'<figure><img alt="{html.escape(path.stem)}" src="data:image/png;base64,{data}">'
+    return (f'<figure id="{html.escape(path.stem)}"><img alt="{html.escape(path.stem)}" '
+            f'src="data:image/png;base64,{data}">'
             f"<figcaption><b>{html.escape(path.stem)}</b> ({html.escape(path.stem)}.png / .pdf). "
             f"{html.escape(cap)}</figcaption></figure>")
 

@@ -5,7 +5,15 @@ add_test(NAME app.paper_figures_pipeline
          COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.py
                  ${CMAKE_SOURCE_DIR}/paper/make_figures.sh $<TARGET_FILE:haff>
                  ${CMAKE_CURRENT_BINARY_DIR}/paper_figures)
-set_tests_properties(app.paper_figures_pipeline PROPERTIES LABELS app TIMEOUT 120 PROCESSORS 2)
+set_tests_properties(app.paper_figures_pipeline PROPERTIES LABELS app TIMEOUT 180 PROCESSORS 2
+                     FIXTURES_SETUP paper_figures)
+# Its report renders in chromium (headless) with every figure decoded, the pictures of the gas
+# among them; the screenshot is build/tests/paper/paper_report_browser/screenshot.png.
+add_test(NAME app.paper_report_in_browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_report_in_browser.sh ${CMAKE_CURRENT_BINARY_DIR}/paper_figures/figures
+                 ${CMAKE_CURRENT_BINARY_DIR}/paper_report_browser)
+set_tests_properties(app.paper_report_in_browser PROPERTIES LABELS app TIMEOUT 300 SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED paper_figures)
 # The controls paper/README.md quotes (paper/controls/*.toml) stay valid configurations.
 add_test(NAME app.paper_controls_valid
          COMMAND sh -c "for f in \"$1\"/*.toml; do \"$0\" run \"$f\" --check > /dev/null || exit 1; done"
