@@ -19,7 +19,7 @@ std::vector<std::string> Simulator::missing(const std::vector<std::string>& requ
   return out;
 }
 
-Simulator solver_simulator() {
+Simulator solver_simulator(EnsembleProgressReport progress) {
   Simulator s;
   s.name = "haff";
   s.description =
@@ -27,7 +27,11 @@ Simulator solver_simulator() {
       "molecular dynamics of inelastic hard spheres/disks (md/edmd/engine.hpp) or DSMC of the homogeneous "
       "Boltzmann-Enskog equation (md/dsmc/)";
   s.capabilities = {capability::edmd, capability::dsmc, capability::white_noise, capability::white_noise_poisson};
-  s.simulate = [](const md::config::RunConfig& c) { return md::run::run_ensemble(c).results; };
+  s.simulate = [progress](const md::config::RunConfig& c) {
+    md::run::RunOptions options;
+    options.progress = progress;
+    return md::run::run_ensemble(c, options).results;
+  };
   s.unavailable = [](const md::config::RunConfig& c) -> std::optional<std::string> {
     try {
       md::run::check_available(c);

@@ -13,6 +13,10 @@
 #include "md/config/config.hpp"
 #include "md/io/results.hpp"
 
+namespace haff::md::run {
+struct EnsembleProgress;
+}
+
 namespace haff::validation {
 
 using Simulate = std::function<md::io::EnsembleResults(const md::config::RunConfig&)>;
@@ -39,8 +43,10 @@ struct Simulator {
 };
 
 // This build's solvers: md::run::run_ensemble runs EDMD or DSMC as the configuration's
-// system.solver says, with the thermostats both share.
-Simulator solver_simulator();
+// system.solver says, with the thermostats both share. `progress`, if given, receives the run
+// driver's reports (every two seconds) of each ensemble as it runs.
+using EnsembleProgressReport = std::function<void(const md::run::EnsembleProgress&)>;
+Simulator solver_simulator(EnsembleProgressReport progress = {});
 
 // Results read back from H5MD files written earlier (haff run, or `haff validate --save-results`):
 // the configuration's output.path, resolved against `directory`. The file's stored configuration

@@ -20,12 +20,13 @@
 
 #include "app/commands/bench_dsmc.hpp"
 #include "app/commands/bench_dt_study.hpp"
+#include "app/commands/bench_progress.hpp"
 #include "app/commands/bench_thermostat.hpp"
 #include "app/commands/commands.hpp"
 #include "app/commands/process_stats.hpp"
 #include "md/edmd/instances.hpp"
-#include "md/init/initial_state.hpp"
 #include "md/edmd/windows/instances.hpp"
+#include "md/init/initial_state.hpp"
 
 namespace haff::app {
 
@@ -84,7 +85,8 @@ nlohmann::json bench_engine(const EngineBenchOptions& o) {
       o, make_initial_state<D>(box, o.N, 1.0, 1.0, placement, VelocityDistribution::gaussian, 1.0, o.seed, 0),
       EngineOptions{}, static_cast<std::unique_ptr<EngineType>*>(nullptr));
   EngineType& engine = *owner;
-  engine.run(StopCondition::at_tau(o.equilibration_tau));
+  BenchProgress progress("engine");
+  progress.run_to_tau(engine, o.N, o.equilibration_tau, "elastic equilibration");
   engine.reset_clock();
   engine.rule().set_restitution(o.r);
 
@@ -100,7 +102,7 @@ nlohmann::json bench_engine(const EngineBenchOptions& o) {
   const bool phase_peak = reset_peak_rss();
   const double cpu0 = process_cpu_seconds();
   const auto wall0 = std::chrono::steady_clock::now();
-  engine.run(StopCondition::at_tau(o.tau));
+  progress.run_to_tau(engine, o.N, o.tau, "timed");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double cpu = process_cpu_seconds() - cpu0;
 

@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/commands/bench_progress.hpp"
 #include "md/config/config.hpp"
 #include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
@@ -163,19 +164,21 @@ nlohmann::json run_dt(const StudyOptions& o, double fraction) {
   p.seed = o.seed;
   std::vector<double> T, a2;
   std::vector<std::vector<double>> transient, acf;
+  BenchProgress progress("dt-study");
   for (int real = 0; real < o.realisations; ++real) {
     p.realisation = static_cast<std::uint32_t>(real);
     Engine<3, ConstantRestitution, WhiteNoise<3>> e(
         make_initial_state<3>(o.N, o.n, Placement::random, o.T0, o.seed, static_cast<std::uint64_t>(real)),
         ConstantRestitution(1.0), WhiteNoise<3>(p));
-    e.run(StopCondition::at_tau(o.equilibrate));  // the paper's elastic equilibration
+    const std::string which = fmt::format("dt = {:g}, realisation {} of {}", p.dt, real + 1, o.realisations);
+    progress.run_to_tau(e, o.N, o.equilibrate, which + ", equilibration");  // the paper's elastic equilibration
     e.reset_clock();
     e.rule().set_restitution(o.r);
     e.start_thermostat();
     StudyObserver obs(o, Ts);
     obs.start_lags_at(o.transient);
     e.add_observer(obs);
-    e.run(StopCondition::at_tau(o.transient + o.steady));
+    progress.run_to_tau(e, o.N, o.transient + o.steady, which);
     T.push_back(obs.T_sum / obs.moments);
     a2.push_back(obs.a2_sum / obs.moments);
     transient.push_back(obs.transient_T);

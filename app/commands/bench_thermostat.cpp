@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/commands/bench_progress.hpp"
 #include "app/commands/process_stats.hpp"
 #include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
@@ -56,14 +57,15 @@ nlohmann::json bench_thermostat(const ThermostatBenchOptions& o) {
   p.dt = dt;
   p.seed = o.seed;
   nlohmann::json out;
+  BenchProgress progress("thermostat");
   {
     Engine<D, ConstantRestitution, WhiteNoise<D>> heated(init, ConstantRestitution(o.r), WhiteNoise<D>(p));
     heated.start_thermostat();
-    heated.run(StopCondition::at_tau(o.relax));
+    progress.run_to_tau(heated, o.N, o.relax, "heated, relaxing");
     heated.reset_global_action_timing();
     const double c0 = heated.counters().collisions;
     const double cpu0 = process_cpu_seconds();
-    heated.run(StopCondition::at_tau(o.relax + o.tau));
+    progress.run_to_tau(heated, o.N, o.relax + o.tau, "heated, timed");
     const double cpu = process_cpu_seconds() - cpu0;
     const double coll = static_cast<double>(heated.counters().collisions) - c0;
     const auto& tm = heated.global_action_timing();
@@ -83,10 +85,10 @@ nlohmann::json bench_thermostat(const ThermostatBenchOptions& o) {
   }
   {
     Engine<D, ConstantRestitution> free(init, ConstantRestitution(o.r));
-    free.run(StopCondition::at_tau(o.relax));
+    progress.run_to_tau(free, o.N, o.relax, "free, relaxing");
     const double c0 = free.counters().collisions;
     const double cpu0 = process_cpu_seconds();
-    free.run(StopCondition::at_tau(o.relax + o.tau));
+    progress.run_to_tau(free, o.N, o.relax + o.tau, "free, timed");
     const double cpu = process_cpu_seconds() - cpu0;
     out["collisions_per_s_free"] = (static_cast<double>(free.counters().collisions) - c0) / cpu;
   }

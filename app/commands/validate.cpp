@@ -13,6 +13,7 @@
 
 #include "app/commands/commands.hpp"
 #include "md/config/serialise.hpp"
+#include "md/run/ensemble.hpp"
 #include "validation/reference.hpp"
 #include "validation/report.hpp"
 #include "validation/scenario.hpp"
@@ -57,7 +58,15 @@ v::Simulator choose_simulator(const ValidateCli& cli) {
   if (!cli.results.empty())
     return v::stored_results_simulator(cli.results, {v::capability::edmd, v::capability::dsmc,
                                                      v::capability::white_noise, v::capability::white_noise_poisson});
-  if (cli.simulator == "haff" || cli.simulator == "edmd") return v::solver_simulator();  // edmd: the old name
+  if (cli.simulator == "haff" || cli.simulator == "edmd") {  // edmd: the old name
+    if (cli.quiet) return v::solver_simulator();
+    // A scenario's ensemble can run for minutes: its progress, as haff run shows it.
+    return v::solver_simulator([](const md::run::EnsembleProgress& p) {
+      std::cerr << fmt::format("haff validate:   {} of {} realisations done, {:.0f}%, {:.3g} collisions/s{}\n",
+                               p.finished, p.realisations, 100.0 * p.fraction, p.collisions_per_s,
+                               p.eta_s >= 0.0 ? fmt::format(", ETA {:.0f} s", p.eta_s) : std::string());
+    });
+  }
   if (cli.simulator == "synthetic") {
     v::SyntheticOptions o;
     const std::map<std::string, double*> biases{{"cooling_rate", &o.cooling_rate_bias},

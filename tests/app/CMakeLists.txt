@@ -59,3 +59,8 @@ add_test(NAME app.export_formats
          COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/export_formats.py $<TARGET_FILE:haff>
                  ${CMAKE_CURRENT_BINARY_DIR}/export_formats)
 set_tests_properties(app.export_formats PROPERTIES LABELS app TIMEOUT 120)
+# Every long-running command (run, validate, bench engine|thermostat|dt-study) reports progress.
+add_test(NAME app.progress_on_stderr
+         COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/progress_on_stderr.py $<TARGET_FILE:haff>
+                 ${CMAKE_CURRENT_BINARY_DIR}/progress_on_stderr)
+set_tests_properties(app.progress_on_stderr PROPERTIES LABELS app TIMEOUT 180)
