@@ -31,7 +31,7 @@ mkdir -p "$PARTS"
 
 if [[ "${MERGE:-0}" == 1 ]]; then
   # The merged file is the configuration's output.path, where make figures looks for it.
-  output=$("$HAFF" run "$config" --check --json | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["output"]["path"])')
+  output=$("$HAFF" run "$config" --check --json 2>/dev/null | /usr/bin/python3 -c 'import json,sys; print(json.load(sys.stdin)["output"]["path"])')
   exec "$HAFF" merge "$output" "$PARTS/$RUN".*.h5
 fi
 

@@ -30,3 +30,10 @@ add_test(NAME app.paper_figures_mpi
                  ${CMAKE_SOURCE_DIR}/paper/make_figures.sh $<TARGET_FILE:haff>
                  ${CMAKE_CURRENT_BINARY_DIR}/paper_figures_mpi)
 set_tests_properties(app.paper_figures_mpi PROPERTIES LABELS app TIMEOUT 300 PROCESSORS 2 SKIP_RETURN_CODE 77)
+# The Slurm job-array template (paper/cluster/haff_array.sbatch) run as Slurm would, task by
+# task and then its merge step: the merged file equals one run and make figures takes it cached.
+add_test(NAME app.paper_job_array
+         COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_job_array.py
+                 ${CMAKE_SOURCE_DIR}/paper/make_figures.sh $<TARGET_FILE:haff>
+                 ${CMAKE_CURRENT_BINARY_DIR}/paper_job_array)
+set_tests_properties(app.paper_job_array PROPERTIES LABELS app TIMEOUT 180 PROCESSORS 2)
