@@ -106,24 +106,25 @@ struct SnapshotGroup {
                               std::size_t d, SnapshotLayout layout) {
     SnapshotGroup s;
     s.edge_matrix = layout.edge_matrix;
-    const auto all = root.create_group(path);
-    all.set_attribute("realisation", realisation);
-    const auto box = all.create_group("box");
+    const auto group = root.create_group(path);
+    group.set_attribute("realisation", realisation);
+    const auto box = group.create_group("box");
     box.set_attribute("dimension", static_cast<std::int64_t>(d));
     box.set_attribute("boundary", std::vector<std::string>(d, "periodic"));
-    const auto pos = all.create_group("position");
+    const auto pos = group.create_group("position");
     s.step = pos.create_series<std::int64_t>("step", {});
     s.time = pos.create_series<double>("time", {});
     s.tau = pos.create_series<double>("tau", {});
     s.position = pos.create_series<double>("value", {N, d});
-    const auto vel = all.create_group("velocity");
+    const auto vel = group.create_group("velocity");
     s.velocity = vel.create_series<double>("value", {N, d});
     for (const char* name : {"step", "time", "tau"}) {
-      all.hard_link(std::string("position/") + name, std::string("velocity/") + name);
-      if (std::string(name) != "tau") all.hard_link(std::string("position/") + name, std::string("box/edges/") + name);
+      group.hard_link(std::string("position/") + name, std::string("velocity/") + name);
+      if (std::string(name) != "tau")
+        group.hard_link(std::string("position/") + name, std::string("box/edges/") + name);
     }
-    s.edges = layout.edge_matrix ? all.create_series<double>("box/edges/value", {d, d})
-                                 : all.create_series<double>("box/edges/value", {d});
+    s.edges = layout.edge_matrix ? group.create_series<double>("box/edges/value", {d, d})
+                                 : group.create_series<double>("box/edges/value", {d});
     if (layout.units) {
       s.time.set_attribute("unit", units::time);
       s.position.set_attribute("unit", units::length);
