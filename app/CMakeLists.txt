@@ -1,4 +1,5 @@
-# The one command-line tool, `haff`, with subcommands run, theory, validate, bench, merge, export, info.
+# The one command-line tool, `haff`, with subcommands run, theory, validate, bench, merge, export, plot,
+# info.
 add_executable(haff
   main.cpp
   commands/bench.cpp
@@ -8,6 +9,7 @@ add_executable(haff
   commands/export.cpp
   commands/info.cpp
   commands/merge.cpp
+  commands/plot.cpp
   commands/run.cpp
   commands/run_simulation.cpp
   commands/run_ranks.cpp

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   haff::app::register_bench(app);
   haff::app::register_merge(app);
   haff::app::register_export(app);
+  haff::app::register_plot(app);
 
   // A first word that is neither an option nor a subcommand is a misspelt subcommand; CLI11 would
   // only say that a subcommand is required.

@@ -10,6 +10,8 @@ void register_run(CLI::App& app);
 void register_merge(CLI::App& app);
 // `haff export` (app/commands/export.cpp).
 void register_export(CLI::App& app);
+// `haff plot snapshot` (app/commands/plot.cpp).
+void register_plot(CLI::App& app);
 // `haff validate` (app/commands/validate.cpp).
 void register_validate(CLI::App& app);
 // `haff theory` and its subcommands (app/commands/theory*.cpp).

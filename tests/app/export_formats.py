@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """`haff export FILE --format xyz|gsd`: the snapshots of fixed-seed runs (3D and 2D) exported and
 read back by the other tools' own readers (ASE's extended-XYZ reader, the gsd package's HOOMD
-reader) and compared with the HDF5 file; and bad input refused with a clear message.
+reader, MDAnalysis) and compared with the HDF5 file; and bad input refused with a clear message.
+Also `haff plot snapshot FILE`: the picture of the same files, as PNG and PDF.
 Usage: export_formats.py HAFF WORKDIR"""
 import os
 import shutil
@@ -152,6 +153,16 @@ for h5, d in ((spheres, 3), (disks, 2)):
     check_xyz(h5, d)
     check_gsd(h5, d)
 
+# Pictures of the gas from the same files.
+for h5, d in ((spheres, 3), (disks, 2)):
+    stem = h5[:-3] + "_picture"
+    p = haff_run("plot", "snapshot", h5, "-o", stem)
+    check(p.returncode == 0, f"haff plot snapshot ({d}D): {p.stderr}")
+    for ext, magic in (("png", b"\x89PNG"), ("pdf", b"%PDF")):
+        f = stem + "." + ext
+        check(os.path.exists(f) and os.path.getsize(f) > 5000 and open(f, "rb").read(4) == magic,
+              f"haff plot snapshot ({d}D) wrote no {ext.upper()} {f}")
+
 # Bad input: each refused with exit status 1 and a message naming the problem, no file written.
 missing = os.path.join(work, "missing.h5")
 p = haff_run("export", missing, "--format", "xyz")
@@ -161,6 +172,10 @@ p = haff_run("export", bare, "--format", "gsd")
 check(p.returncode == 1 and "no particle snapshots" in p.stderr and "output.snapshots" in p.stderr,
       f"file without snapshots: {p.stderr}")
 check(not os.path.exists(bare[:-3] + ".gsd"), "no GSD file after a refusal")
+p = haff_run("plot", "snapshot", bare, "-o", os.path.join(work, "bare_picture"))
+check(p.returncode == 1 and "no particle snapshots" in p.stderr, f"plot of a file without snapshots: {p.stderr}")
+p = haff_run("plot", "snapshot", missing)
+check(p.returncode == 1 and "no such file" in p.stderr, f"plot of a missing file: {p.stderr}")
 p = haff_run("export", spheres, "--format", "pdb")
 check(p.returncode == 1 and "--format" in p.stderr and "xyz, gsd" in p.stderr, f"unknown format: {p.stderr}")
 p = haff_run("export", config, "--format", "xyz", "-o", os.path.join(work, "c.xyz"))
