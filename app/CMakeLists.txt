@@ -1,4 +1,5 @@
-# The one command-line tool, `haff`, with subcommands run, theory, validate, bench, merge, info.
+# The one command-line tool, `haff`, with subcommands run, theory, validate, bench, merge, export, plot,
+# info.
 add_executable(haff
   main.cpp
   commands/bench.cpp
@@ -6,12 +7,14 @@ add_executable(haff
   commands/bench_dsmc_study.cpp
   commands/bench_dt_study.cpp
   commands/bench_thermostat.cpp
-  commands/study_pipeline.cpp
+  commands/export.cpp
   commands/info.cpp
   commands/merge.cpp
+  commands/plot.cpp
   commands/run.cpp
   commands/run_simulation.cpp
   commands/run_ranks.cpp
+  commands/study_pipeline.cpp
   commands/theory.cpp
   commands/theory_common.cpp
   commands/theory_steady.cpp

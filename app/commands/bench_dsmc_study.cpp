@@ -91,7 +91,7 @@ realisations = 1
       fmt::arg("d", o.d), fmt::arg("N", o.N), fmt::arg("n", format_real(o.n)), fmt::arg("seed", o.seed),
       fmt::arg("r", format_real(o.r)), fmt::arg("tau_max", format_real(tau_max)), fmt::arg("thermostat", thermostat),
       fmt::arg("sampling", sampling));
-  return run_study(study_config(toml, study), 1);
+  return run_study(study_config(toml, study), 1, "dsmc-study");
 }
 
 // A one-time sampling table: the observables every collision per particle from tau_relax to the end.

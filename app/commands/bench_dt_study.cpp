@@ -125,7 +125,7 @@ nlohmann::json run_dt(const StudyOptions& o, double fraction) {
   const StudyGrids g = study_grids(o);
   if (g.waiting.empty())
     throw std::invalid_argument(fmt::format("--steady ({}) must be at least --lag-max ({})", o.steady, o.lag_max));
-  const auto results = run_study(study_run(o, dt, g), o.threads);
+  const auto results = run_study(study_run(o, dt, g), o.threads, "dt-study");
 
   const auto T = validation::one_time(results, series::temperature);
   const auto a2 = validation::one_time(results, series::velocity_moments, series::moment_a2);

@@ -21,6 +21,7 @@ std::string toml_array(const std::vector<double>& values);
 // The configuration of `toml` (checked and resolved as `haff run` does; a bad value is reported
 // naming its key), run in memory: no output file, no checkpoint.
 md::config::RunConfig study_config(std::string_view toml, std::string_view study);
-md::io::EnsembleResults run_study(const md::config::RunConfig& config, std::int64_t threads);
+// Progress goes to stderr every two seconds as "haff bench <command>: ..." (md/run/job.hpp's text).
+md::io::EnsembleResults run_study(const md::config::RunConfig& config, std::int64_t threads, std::string_view command);
 
 }  // namespace haff::app
