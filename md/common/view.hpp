@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "md/common/box.hpp"
@@ -36,6 +37,16 @@ struct ParticleArrays {
     a.v_stride = stride;
     return a;
   }
+};
+
+// Spins of rough particles (md/rules/rough_spheres.hpp) in memory order: `components` values per
+// particle (3 in 3D, 1 in 2D), each the surface speed w = sigma omega / 2 of the angular velocity
+// omega; moment of inertia I = q m sigma^2 / 4, so a particle's rotational energy is q m |w|^2 / 2.
+// Null for smooth particles.
+struct SpinArray {
+  const double* w = nullptr;
+  int components = 0;
+  double inertia_q = 0.0;
 };
 
 template <int D>
@@ -95,6 +106,22 @@ class View {
     const double mv2 = 2.0 * kinetic_energy() - norm2<D>(P) / (mass_ * static_cast<double>(n_));
     return mv2 / (D * static_cast<double>(n_));
   }
+  // Spins (rough particles only): w of particle i (memory order), SpinArray::components values.
+  void set_spins(const SpinArray& spins) { spins_ = spins; }
+  [[nodiscard]] bool has_spins() const { return spins_.w != nullptr; }
+  [[nodiscard]] const SpinArray& spins() const { return spins_; }
+  [[nodiscard]] const double* spin(std::size_t i) const {
+    return spins_.w + i * static_cast<std::size_t>(spins_.components);
+  }
+  // Rotational temperature T_rot = I <|omega|^2> / d_rot = q m <|w|^2> / d_rot (d_rot = 3 in 3D, 1
+  // in 2D); NaN without spins.
+  [[nodiscard]] double rotational_temperature() const {
+    if (!has_spins()) return std::numeric_limits<double>::quiet_NaN();
+    double s = 0.0;
+    const std::size_t m = n_ * static_cast<std::size_t>(spins_.components);
+    for (std::size_t k = 0; k < m; ++k) s += spins_.w[k] * spins_.w[k];
+    return spins_.inertia_q * mass_ * s / (static_cast<double>(spins_.components) * static_cast<double>(n_));
+  }
   // Velocities in identity order, row-major N x D.
   [[nodiscard]] std::vector<double> velocities_by_id() const {
     std::vector<double> out(n_ * D);
@@ -134,6 +161,7 @@ class View {
   Box<D> box_;
   double sigma_, mass_, t_;
   const Counters& c_;
+  SpinArray spins_{};
 };
 
 }  // namespace haff::md

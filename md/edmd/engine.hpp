@@ -243,7 +243,9 @@ class Engine {
   }
 
   [[nodiscard]] View<D> view_at(double t) const {
-    return View<D>(block_arrays<D>(blk_.data(), image_.data()), n_, box_, sigma_, mass_, t, ctr_);
+    View<D> v(block_arrays<D>(blk_.data(), image_.data()), n_, box_, sigma_, mass_, t, ctr_);
+    if constexpr (requires { rule_.spins(); }) v.set_spins(rule_.spins());
+    return v;
   }
 
   // Brings particle i's stored position to time t.
@@ -704,30 +706,48 @@ class Engine {
       return;
     }
     const double r2 = norm2<D>(r);
-    const double e = rule_.restitution(i, j, now_, bn / std::sqrt(r2));
-    // Paper Eq. (1): v_i' = v_i - (1 + e)/2 (v_ij . n) n, v_j' = v_j + (1 + e)/2 (v_ij . n) n.
-    const double f = 0.5 * (1.0 + e) * bn / r2;
-    for (int k = 0; k < D; ++k) {
-      a.v[k] -= f * r[k];
-      b.v[k] += f * r[k];
+    if constexpr (ContactRule<Rule, D>) {
+      // The rule applies the whole change (normal and tangential); loss is translational.
+      const ContactChange<D> c = rule_.contact(i, j, now_, r, r2, bn, a.v, b.v);
+      ++a.count;
+      ++b.count;
+      ++ctr_.collisions;
+      const double loss =
+          0.25 * mass_ * (1.0 - c.restitution * c.restitution) * bn * bn / r2 + mass_ * c.tangential_loss;
+      ctr_.virial -= mass_ * c.f * r2;
+      ctr_.energy_loss += loss;
+      rule_.on_collision(i, j, now_);
+      if (!collision_observers_.empty()) notify_collision(i, j, r, c.f, c.restitution, loss, &c.tangential);
+    } else {
+      const double e = rule_.restitution(i, j, now_, bn / std::sqrt(r2));
+      // Paper Eq. (1): v_i' = v_i - (1 + e)/2 (v_ij . n) n, v_j' = v_j + (1 + e)/2 (v_ij . n) n.
+      const double f = 0.5 * (1.0 + e) * bn / r2;
+      for (int k = 0; k < D; ++k) {
+        a.v[k] -= f * r[k];
+        b.v[k] += f * r[k];
+      }
+      ++a.count;
+      ++b.count;
+      ++ctr_.collisions;
+      const double loss = 0.25 * mass_ * (1.0 - e * e) * bn * bn / r2;
+      ctr_.virial -= mass_ * f * r2;
+      ctr_.energy_loss += loss;
+      rule_.on_collision(i, j, now_);
+      if (!collision_observers_.empty()) notify_collision(i, j, r, f, e, loss);
     }
-    ++a.count;
-    ++b.count;
-    ++ctr_.collisions;
-    const double loss = 0.25 * mass_ * (1.0 - e * e) * bn * bn / r2;
-    ctr_.virial -= mass_ * f * r2;
-    ctr_.energy_loss += loss;
-    rule_.on_collision(i, j, now_);
-    if (!collision_observers_.empty()) notify_collision(i, j, r, f, e, loss);
     predict(i, j);
     predict(j, i);
     schedule(i);
     schedule(j);
   }
 
-  void notify_collision(std::uint32_t i, std::uint32_t j, const Vec<D>& r, double f, double e, double loss) {
+  // `tangential`: the velocity change of i beyond the normal impulse (rough particles), or null.
+  void notify_collision(std::uint32_t i, std::uint32_t j, const Vec<D>& r, double f, double e, double loss,
+                        const Vec<D>* tangential = nullptr) {
     CollisionEvent<D> c{now_, i, j, blk_[i].slot.id, blk_[j].slot.id, r, {}, e, loss};
     for (int k = 0; k < D; ++k) c.impulse[k] = -mass_ * f * r[k];
+    if (tangential != nullptr)
+      for (int k = 0; k < D; ++k) c.impulse[k] += mass_ * (*tangential)[k];
     for (auto* o : collision_observers_) o->on_collision(c);
   }
 

@@ -2,6 +2,10 @@
 // What a collision rule is: the concept both solvers require of their Rule parameter. A rule
 // decides the normal restitution of each collision; the solver applies the impulse. Rules with
 // per-particle state keep it in memory order (permute) and in the checkpoint (save, load).
+//
+// A rule that changes more than the normal velocity (rough spheres, md/rules/rough_spheres.hpp)
+// also models ContactRule: the engine then hands it the contact and it applies the whole change
+// itself. Rules without the hook compile to the engine's own normal impulse, unchanged.
 
 #include <concepts>
 #include <cstddef>
@@ -9,6 +13,7 @@
 #include <vector>
 
 #include "md/common/state_arrays.hpp"
+#include "md/common/vec.hpp"
 
 namespace haff::md {
 
@@ -25,6 +30,23 @@ concept CollisionRule = requires(R rule, const R& crule, std::uint32_t i, double
   rule.permute(new_to_old);
   crule.save(out);
   rule.load(in, std::size_t{});
+};
+
+// What a ContactRule did at one contact: the normal part in the engine's own terms (for the
+// virial and the observers) and the tangential velocity change on top of it.
+template <int D>
+struct ContactChange {
+  double restitution = 1.0;      // normal restitution applied
+  double f = 0.0;                // normal part: v_i -= f r, v_j += f r (r = x_i - x_j)
+  Vec<D> tangential{};           // tangential velocity change of i; j receives -tangential
+  double tangential_loss = 0.0;  // translational kinetic energy per unit mass the tangential part removed
+};
+
+// contact(i, j, t, r, r2, bn, v_i, v_j) at an approaching contact (bn = r . (v_i - v_j) < 0,
+// r2 = |r|^2): changes v_i, v_j (and the rule's own state) and says what it did.
+template <class R, int D>
+concept ContactRule = CollisionRule<R> && requires(R rule, std::uint32_t i, double t, const Vec<D>& r, Vec<D>& v) {
+  { rule.contact(i, i, t, r, t, t, v, v) } -> std::same_as<ContactChange<D>>;
 };
 
 }  // namespace haff::md

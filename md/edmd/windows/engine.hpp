@@ -36,21 +36,21 @@
 #include <fmt/format.h>
 
 #include "md/common/box.hpp"
-#include "md/edmd/calendar.hpp"
-#include "md/edmd/collapse.hpp"
 #include "md/common/counters.hpp"
-#include "md/edmd/engine.hpp"
 #include "md/common/marks.hpp"
 #include "md/common/observer.hpp"
 #include "md/common/permute.hpp"
 #include "md/common/state_arrays.hpp"
 #include "md/common/stop.hpp"
-#include "md/thermostats/none.hpp"
 #include "md/common/vec.hpp"
 #include "md/common/view.hpp"
+#include "md/edmd/calendar.hpp"
+#include "md/edmd/collapse.hpp"
+#include "md/edmd/engine.hpp"
 #include "md/edmd/windows/pair_arithmetic.hpp"
 #include "md/edmd/windows/swept_grid.hpp"
 #include "md/edmd/windows/window_choice.hpp"
+#include "md/thermostats/none.hpp"
 
 namespace haff::md::windows {
 
@@ -245,7 +245,9 @@ class Engine {
                         reinterpret_cast<const std::byte*>(ids_.data()),
                         sizeof(std::uint32_t),
                         image_.data()};
-    return View<D>(a, n_, box_, sigma_, mass_, t, ctr_);
+    View<D> v(a, n_, box_, sigma_, mass_, t, ctr_);
+    if constexpr (requires { rule_.spins(); }) v.set_spins(rule_.spins());
+    return v;
   }
 
   // --- boxes ----------------------------------------------------------------------------------------
@@ -418,6 +420,8 @@ class Engine {
       if (!collision_observers_.empty()) {
         CollisionEvent<D> c{now_, i, j, ids_[i], ids_[j], imp.r, {}, imp.e, imp.loss};
         for (int k = 0; k < D; ++k) c.impulse[k] = -mass_ * imp.f * imp.r[k];
+        if constexpr (ContactRule<Rule, D>)
+          for (int k = 0; k < D; ++k) c.impulse[k] += mass_ * imp.tangential[k];
         for (auto* o : collision_observers_) o->on_collision(c);
       }
     }

@@ -19,8 +19,9 @@
 #include <limits>
 
 #include "md/common/box.hpp"
-#include "md/edmd/predict.hpp"
 #include "md/common/vec.hpp"
+#include "md/edmd/predict.hpp"
+#include "md/rules/rule.hpp"
 
 namespace haff::md::windows {
 
@@ -94,8 +95,9 @@ template <int D>
 struct Impulse {
   Vec<D> r{};            // x_a - x_b at contact (minimum image)
   double f = 0.0;        // v_a -= f r, v_b += f r
+  Vec<D> tangential{};   // rough particles: v_a += tangential, v_b -= tangential on top
   double e = 1.0;        // restitution used
-  double loss = 0.0;     // kinetic energy removed
+  double loss = 0.0;     // (translational) kinetic energy removed
   bool grazing = false;  // no normal approach after round-off: no impulse
 };
 
@@ -121,13 +123,22 @@ inline Impulse<D> collide_bodies(Body<D>& a, Body<D>& b, std::uint32_t ia, std::
     return out;
   }
   const double r2 = norm2<D>(out.r);
-  out.e = rule.restitution(ia, ib, t, bn / std::sqrt(r2));
-  out.f = 0.5 * (1.0 + out.e) * bn / r2;
-  for (int k = 0; k < D; ++k) {
-    a.v[k] -= out.f * out.r[k];
-    b.v[k] += out.f * out.r[k];
+  if constexpr (ContactRule<Rule, D>) {
+    // The rule applies the whole change (normal and tangential); loss is translational.
+    const ContactChange<D> c = rule.contact(ia, ib, t, out.r, r2, bn, a.v, b.v);
+    out.e = c.restitution;
+    out.f = c.f;
+    out.tangential = c.tangential;
+    out.loss = 0.25 * mass * (1.0 - out.e * out.e) * bn * bn / r2 + mass * c.tangential_loss;
+  } else {
+    out.e = rule.restitution(ia, ib, t, bn / std::sqrt(r2));
+    out.f = 0.5 * (1.0 + out.e) * bn / r2;
+    for (int k = 0; k < D; ++k) {
+      a.v[k] -= out.f * out.r[k];
+      b.v[k] += out.f * out.r[k];
+    }
+    out.loss = 0.25 * mass * (1.0 - out.e * out.e) * bn * bn / r2;
   }
-  out.loss = 0.25 * mass * (1.0 - out.e * out.e) * bn * bn / r2;
   rule.on_collision(ia, ib, t);
   return out;
 }

@@ -1,0 +1,5 @@
+# Collision rules (md/rules/): the rough-sphere collision map and its invariants in both engines.
+haff_add_gtest(haff-test-rules
+  SOURCES test_rough_spheres.cpp
+  LIBS haff::md_core
+  LABELS unit)
