@@ -1,6 +1,7 @@
 haff_add_gtest(haff-test-theory
   SOURCES test_statics.cpp test_sonine.cpp test_haff_law.cpp test_temperature_ode.cpp test_steady_state.cpp
           test_vacf.cpp test_transport.cpp test_stability.cpp test_second_sonine.cpp test_structure.cpp
+          test_rough_spheres.cpp
   LIBS haff::theory GSL::gsl Eigen3::Eigen)
 
 # `haff theory` end to end: the JSON keys other tools rely on, array lengths and errors.
@@ -51,6 +52,12 @@ haff_theory_cli_test(table_json
   ARGS theory table --json
   ARRAYS rows=4
   NUMBERS rows.0.Ts rows.0.L_c_shear rows.3.gamma)
+haff_theory_cli_test(rough_json
+  ARGS theory rough --d 3 --r 0.8 --beta 0.4 --q 0.4 --tau 0:50:10 --json
+  NUMBERS T_rot_over_T_tr T_rot_over_T_tr_heated cooling_rate relaxation_rate T_tr_heated T_rot.5
+  ARRAYS tau=6 t=6 T_tr=6 T_rot=6)
+haff_theory_cli_test(rough_rejects_beta
+  ARGS theory rough --r 0.8 --beta 1.5 EXPECT_FAIL ERROR_REGEX "beta = 1.5 is outside \\[-1, 1\\]")
 haff_theory_cli_test(rejects_restitution_above_one
   ARGS theory steady --r 1.5 --json EXPECT_FAIL ERROR_REGEX "r = 1.5 is outside \\(0, 1\\]")
 haff_theory_cli_test(rejects_close_packing

@@ -1,0 +1,65 @@
+#pragma once
+// Kinetic theory of rough spheres (d = 3) and disks (d = 2) with constant normal restitution r,
+// constant tangential restitution beta in [-1, 1] and moment of inertia I = q m sigma^2 / 4, at
+// the level of Maxwellian translational and rotational velocities (no Sonine corrections), after
+// Huthmann & Zippelius, Phys. Rev. E 56, R6275 (1997) and Luding, Huthmann, McNamara &
+// Zippelius, Phys. Rev. E 58, 3416 (1998); derived for any d in docs/theory.md ("Rough spheres").
+//
+// With T_tr = m <v^2> / d, T_rot = I <omega^2> / d_rot (d_rot = d (d - 1)/2: 3 in 3D, 1 in 2D),
+// eta = q (1 + beta) / (2 (1 + q)) and the collision clock tau (d tau/dt = omega, the Maxwellian
+// Enskog collision frequency at T_tr), the energy balances are linear in tau:
+//   dT_tr/dtau  = -(1/d) [(1 - r^2) + 2 (d - 1) eta (1 - eta)] T_tr + (2 (d - 1)/d) (eta^2/q) T_rot
+//   dT_rot/dtau = (2 (d - 1)/d_rot) [(eta^2/q) T_tr - (eta/q)(1 - eta/q) T_rot]
+// plus H / omega on T_tr under white noise on the translational velocities (heating rate H).
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "theory/statics.hpp"
+
+namespace haff::theory {
+
+struct RoughParameters {
+  int d = 3;
+  double r = 1.0;
+  double beta = -1.0;
+  double q = 0.4;
+};
+
+// Throws std::invalid_argument naming the parameter when d, r, beta or q is out of range.
+void validate(const RoughParameters& p);
+
+// eta = q (1 + beta) / (2 (1 + q)): the tangential impulse is -m eta g_t.
+double tangential_coupling(const RoughParameters& p);
+
+// d/dtau (T_tr, T_rot) = M (T_tr, T_rot): the matrix above, per collision, row-major
+// {M_tt, M_tr, M_rt, M_rr}.
+std::array<double, 4> rough_energy_matrix(const RoughParameters& p);
+
+// Homogeneous cooling state: the ratio T_rot / T_tr the free gas approaches (the eigenvector of
+// the slower eigenvalue of M) and the cooling rates per collision, T ~ exp(-rate tau).
+struct RoughCoolingState {
+  double ratio = 0.0;            // T_rot / T_tr asymptotically
+  double cooling_rate = 0.0;     // of both temperatures in the asymptotic state: -lambda_slow
+  double relaxation_rate = 0.0;  // of the approach to the ratio: -lambda_fast (the second eigenvalue)
+  // Haff's law in real time: dT_tr/dt = -cooling_rate omega_1 T_tr^(3/2) in the asymptotic state.
+};
+RoughCoolingState rough_cooling_state(const RoughParameters& p);
+
+// White noise on the translational velocities only: the steady ratio T_rot / T_tr =
+// q (1 + beta) / (1 + 2 q - beta) (independent of r and d) and the steady T_tr for heating rate
+// H (temperature per unit time) in the gas `gas`.
+double rough_heated_ratio(const RoughParameters& p);
+double rough_heated_temperature(const RoughParameters& p, const Gas& gas, double heating_rate);
+
+// T_tr, T_rot and t at the requested tau (ascending, >= 0), from T_tr(0) = T_tr0, T_rot(0) =
+// T_rot0 and t(0) = 0, integrated in tau by SUNDIALS CVODE (BDF, relative tolerance 1e-10).
+// heating_rate = 0: free cooling.
+struct RoughHistory {
+  std::vector<double> tau, t, T_tr, T_rot;
+};
+RoughHistory integrate_rough(const RoughParameters& p, const Gas& gas, double T_tr0, double T_rot0,
+                             std::span<const double> tau_points, double heating_rate = 0.0);
+
+}  // namespace haff::theory
