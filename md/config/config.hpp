@@ -25,7 +25,7 @@ using md::DsmcKernel;
 using md::NoiseDistribution;
 using md::Placement;
 using md::VelocityDistribution;
-enum class CollisionRule { constant, tc };
+enum class CollisionRule { constant, tc, rough };
 enum class ThermostatKind { none, white_noise, white_noise_poisson };
 enum class GridSpacing { none, linear, log, list };
 // The solver: event-driven molecular dynamics, or DSMC of the homogeneous Boltzmann-Enskog
@@ -46,6 +46,8 @@ struct SystemConfig {
   double mass = 1.0;
   std::int64_t seed = 1;
   Solver solver = Solver::edmd;
+  // Rough spheres: moment of inertia I = inertia_q m sigma^2 / 4; set exactly when the rule is rough.
+  std::optional<double> inertia_q;
 
   // Box edge lengths: `box` when given, else the cube of volume N / n.
   [[nodiscard]] std::vector<double> box_edges() const;
@@ -72,7 +74,8 @@ struct EquilibrationConfig {
 struct ProductionConfig {
   CollisionRule rule = CollisionRule::constant;
   double r = 1.0;
-  std::optional<double> t_c;  // TC model duration; set exactly when rule == tc
+  std::optional<double> t_c;   // TC model duration; set exactly when rule == tc
+  std::optional<double> beta;  // tangential restitution of rough spheres; set exactly when rule == rough
   // The run stops at whichever of these comes first; at least one is set.
   std::optional<double> tau_max;
   std::optional<double> t_max;
@@ -205,7 +208,7 @@ struct EnumNames<Placement> {
 };
 template <>
 struct EnumNames<CollisionRule> {
-  static constexpr std::array values{CollisionRule::constant, CollisionRule::tc};
+  static constexpr std::array values{CollisionRule::constant, CollisionRule::tc, CollisionRule::rough};
 };
 template <>
 struct EnumNames<ThermostatKind> {

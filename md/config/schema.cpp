@@ -185,6 +185,10 @@ auto compose(Outer outer, Inner inner) {
 Condition tc_rule() {
   return {[](const RunConfig& c) { return c.production.rule == CollisionRule::tc; }, "`production.rule` = \"tc\""};
 }
+Condition rough_rule() {
+  return {[](const RunConfig& c) { return c.production.rule == CollisionRule::rough; },
+          "`production.rule` = \"rough\""};
+}
 Condition heated() {
   return {[](const RunConfig& c) { return c.thermostat.kind != ThermostatKind::none; },
           "`thermostat.kind` is not \"none\""};
@@ -308,6 +312,13 @@ std::vector<KeySpec> build_schema() {
                   .why("1: a fixed seed makes a run reproducible by default; change it for an independent "
                        "ensemble."));
 
+  k.push_back(Key("system.inertia_q", HAFF_FIELD(system.inertia_q))
+                  .doc("Rough spheres: moment of inertia I = q m sigma^2 / 4 in units of m sigma^2 / 4 (2/5: solid "
+                       "spheres, 1/2: solid disks).")
+                  .above(0.0)
+                  .at_most(1.0)
+                  .when_absent("0.4 (solid spheres) with `production.rule` = \"rough\"")
+                  .used_when(rough_rule()));
   k.push_back(Key("system.solver", HAFF_FIELD(system.solver))
                   .doc("The solver: \"edmd\" (event-driven molecular dynamics of the particles in the box) or "
                        "\"dsmc\" (direct simulation Monte Carlo of the homogeneous Boltzmann-Enskog equation for "
@@ -342,7 +353,9 @@ std::vector<KeySpec> build_schema() {
   k.push_back(Key("production.rule", HAFF_FIELD(production.rule))
                   .doc("Collision rule: \"constant\" restitution r, or \"tc\" (Luding and McNamara, Granular "
                        "Matter 1, 113 (1998): a collision within t_c of either particle's previous collision is "
-                       "elastic, which prevents inelastic collapse).")
+                       "elastic, which prevents inelastic collapse), or \"rough\" (rough spheres with normal "
+                       "restitution r and tangential restitution `production.beta`, Huthmann and Zippelius, Phys. "
+                       "Rev. E 56, R6275 (1997); spins start at 0, the elastic equilibration is smooth).")
                   .why("\"constant\": the paper's rule (its Eq. 1)."));
   k.push_back(Key("production.r", HAFF_FIELD(production.r))
                   .doc("Normal restitution coefficient; 1 is elastic.")
@@ -355,6 +368,14 @@ std::vector<KeySpec> build_schema() {
                   .when_absent("required with `production.rule` = \"tc\"")
                   .used_when(tc_rule())
                   .required_when(tc_rule()));
+  k.push_back(Key("production.beta", HAFF_FIELD(production.beta))
+                  .doc("Tangential restitution of rough spheres: the tangential relative velocity of the contact "
+                       "points g_t becomes -beta g_t; -1 is smooth (no spin exchange), +1 perfectly rough.")
+                  .at_least(-1.0)
+                  .at_most(1.0)
+                  .when_absent("required with `production.rule` = \"rough\"")
+                  .used_when(rough_rule())
+                  .required_when(rough_rule()));
   k.push_back(Key("production.tau_max", HAFF_FIELD(production.tau_max))
                   .doc("Stop when tau = 2 (collisions)/N reaches this value.")
                   .above(0.0)

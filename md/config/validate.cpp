@@ -194,6 +194,20 @@ class Checks {
                         "has constant restitution only (production.rule = \"constant\")",
                         quote_toml(name(p.rule))),
             {"production.rule"});
+    // Rough-sphere keys with another rule are refused, not ignored: a run meant to be rough would
+    // otherwise quietly simulate smooth spheres.
+    for (const char* key : {"production.beta", "system.inertia_q"})
+      if (p.rule != CollisionRule::rough && given_.count(key))
+        error(fmt::format("{} applies only to rough spheres (production.rule = \"rough\"), not to production.rule "
+                          "= {}",
+                          key, quote_toml(name(p.rule))),
+              {key});
+    for (const auto& observable : c_.sampling.observables)
+      if (observable == "rotational_temperature" && p.rule != CollisionRule::rough && clean({"sampling.observables"}))
+        error(fmt::format("sampling.observables: \"rotational_temperature\" needs rough particles "
+                          "(production.rule = \"rough\"), not production.rule = {}",
+                          quote_toml(name(p.rule))),
+              {"sampling.observables"});
     if (!p.tau_max && !p.t_max && !p.collisions_max &&
         clean({"production.tau_max", "production.t_max", "production.collisions_max"}))
       error(

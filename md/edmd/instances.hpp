@@ -5,6 +5,7 @@
 
 #include "md/edmd/engine.hpp"
 #include "md/rules/constant_restitution.hpp"
+#include "md/rules/rough_spheres.hpp"
 #include "md/rules/tc_model.hpp"
 #include "md/thermostats/none.hpp"
 #include "md/thermostats/white_noise.hpp"
@@ -24,7 +25,13 @@ namespace haff::md {
   X(2, ConstantRestitution, WhiteNoisePoisson<2>) \
   X(3, ConstantRestitution, WhiteNoisePoisson<3>) \
   X(2, TCModel, WhiteNoisePoisson<2>)             \
-  X(3, TCModel, WhiteNoisePoisson<3>)
+  X(3, TCModel, WhiteNoisePoisson<3>)             \
+  X(2, RoughSpheres<2>, NoThermostat<2>)          \
+  X(3, RoughSpheres<3>, NoThermostat<3>)          \
+  X(2, RoughSpheres<2>, WhiteNoise<2>)            \
+  X(3, RoughSpheres<3>, WhiteNoise<3>)            \
+  X(2, RoughSpheres<2>, WhiteNoisePoisson<2>)     \
+  X(3, RoughSpheres<3>, WhiteNoisePoisson<3>)
 
 #define HAFF_MD_EXTERN_ENGINE(D, R, T) extern template class Engine<D, R, T>;
 HAFF_MD_ENGINE_INSTANCES(HAFF_MD_EXTERN_ENGINE)

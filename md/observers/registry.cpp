@@ -12,6 +12,7 @@
 #include "md/observers/kinetic_energy.hpp"
 #include "md/observers/mean_square_displacement.hpp"
 #include "md/observers/pressure.hpp"
+#include "md/observers/rotational_temperature.hpp"
 #include "md/observers/structure_factor.hpp"
 #include "md/observers/transverse_correlation.hpp"
 #include "md/observers/velocity_autocorrelation.hpp"
@@ -225,6 +226,11 @@ std::vector<ObservableEntry> build_registry() {
   r.push_back(one_time<CollisionCountRecorder>("collisions", "collision count C since production began", "1"));
   r.push_back(one_time<TemperatureRecorder>(
       "temperature", "granular temperature T = m <|v - V|^2> / d, centre-of-mass frame (V the mean velocity)", energy));
+  r.push_back(one_time<RotationalTemperatureRecorder>(
+      "rotational_temperature",
+      "rotational temperature T_rot = I <|omega|^2> / d_rot of rough particles (d_rot = 3 in 3D, 1 in 2D, "
+      "I = q m sigma^2 / 4; production.rule = \"rough\" only)",
+      energy));
   r.push_back(
       one_time<KineticEnergyRecorder>("kinetic_energy", "total kinetic energy sum_i m |v_i|^2 / 2, lab frame", energy));
   r.push_back(one_time<CollisionRateRecorder>(

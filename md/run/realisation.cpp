@@ -90,6 +90,7 @@ class RealisationRun {
       // The paper's protocol: production starts from the equilibrated state with the clock at 0.
       engine_->reset_clock();
       Ops::set_restitution(*engine_, c_.production.r);
+      Ops::configure_production(*engine_, c_);
       engine_->start_thermostat();
       phase_ = Phase::production;
       make_recorders();

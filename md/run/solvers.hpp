@@ -35,6 +35,22 @@ inline TCModel make_rule(RuleTag<TCModel>, const config::RunConfig& c, double r)
   return TCModel(r, c.production.t_c.value_or(0.0));
 }
 
+template <int D>
+RoughSpheres<D> make_rule(RuleTag<RoughSpheres<D>>, const config::RunConfig& c, double r) {
+  // Smooth (beta = -1) until production starts: the elastic equilibration conserves energy and
+  // leaves the spins at 0; configure_production_rule sets the production beta.
+  return RoughSpheres<D>(r, -1.0, c.system.inertia_q.value_or(0.4));
+}
+
+// The production rule's parameters beyond r, set when production starts.
+template <class Rule>
+void configure_production_rule(Rule&, const config::RunConfig&) {}
+template <int D>
+void configure_production_rule(RoughSpheres<D>& rule, const config::RunConfig& c) {
+  if (!c.production.beta) throw std::invalid_argument("production.beta is not set (a validated configuration has it)");
+  rule.set_tangential_restitution(*c.production.beta);
+}
+
 template <class Thermostat>
 struct ThermostatTag {};
 
@@ -118,6 +134,7 @@ struct SolverOps<Engine<D, Rule, Thermostat>> {
                                  make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
   static void set_restitution(Sim& sim, double r) { sim.rule().set_restitution(r); }
+  static void configure_production(Sim& sim, const config::RunConfig& c) { configure_production_rule(sim.rule(), c); }
 };
 
 // DSMC of the homogeneous Boltzmann-Enskog equation.
@@ -136,6 +153,7 @@ struct SolverOps<dsmc::Simulation<D, Kernel, Thermostat>> {
     return std::make_unique<Sim>(s, make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
   static void set_restitution(Sim& sim, double r) { sim.set_restitution(r); }
+  static void configure_production(Sim&, const config::RunConfig&) {}
 };
 
 }  // namespace haff::md::run

@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "md/config/config.hpp"
-#include "md/run/solvers.hpp"
 #include "md/edmd/windows/instances.hpp"
+#include "md/run/solvers.hpp"
 
 namespace haff::md::run {
 
@@ -45,6 +45,7 @@ struct SolverOps<windows::Engine<D, Rule, Thermostat>> {
                                  make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
   static void set_restitution(Sim& sim, double r) { sim.rule().set_restitution(r); }
+  static void configure_production(Sim& sim, const config::RunConfig& c) { configure_production_rule(sim.rule(), c); }
 };
 
 }  // namespace haff::md::run

@@ -28,9 +28,29 @@ TEST(ConfigErrors, UnknownKeyIsNamedWithSuggestionAndAllowedKeys) {
                       "kind, A, dt, noise (test.toml:9)");
   expect_single_error({"production.rr=0.5"},
                       "unknown key \"production.rr\" (did you mean \"production.r\"?); "
-                      "[production] allows: rule, r, t_c, tau_max, t_max, collisions_max "
+                      "[production] allows: rule, r, t_c, beta, tau_max, t_max, collisions_max "
                       "(--set)");
   expect_single_error({"sampling.tau.stepp=3"}, "unknown key \"sampling.tau.stepp\"");
+}
+
+// Rough-sphere keys are refused under another rule (a run meant to be rough must not quietly run
+// smooth spheres), required or range-checked under the rough rule.
+TEST(ConfigErrors, RoughSphereKeysApplyOnlyToTheRoughRule) {
+  expect_single_error({"production.beta=0.5"},
+                      "production.beta applies only to rough spheres (production.rule = \"rough\"), not to "
+                      "production.rule = \"constant\"");
+  expect_single_error({"production.rule=\"tc\"", "production.t_c=0.001", "system.inertia_q=0.5"},
+                      "system.inertia_q applies only to rough spheres");
+  expect_single_error({"production.rule=\"rough\""}, "production.beta is required when `production.rule` = \"rough\"");
+  expect_single_error({"production.rule=\"rough\"", "production.beta=1.5"}, "production.beta");
+  expect_single_error({"production.rule=\"rough\"", "production.beta=0.5", "system.inertia_q=0"}, "system.inertia_q");
+  expect_single_error({"sampling.observables=[\"temperature\", \"rotational_temperature\"]"},
+                      "\"rotational_temperature\" needs rough particles");
+  expect_single_error({"production.rule=\"rough\"", "production.beta=0.5", "system.solver=\"dsmc\""},
+                      "production.rule = \"rough\" is not available with system.solver = \"dsmc\"");
+  EXPECT_TRUE(errors_of(minimal_toml, {"production.rule=\"rough\"", "production.beta=0.5", "system.inertia_q=0.5",
+                                       "sampling.observables=[\"temperature\", \"rotational_temperature\"]"})
+                  .empty());
 }
 
 TEST(ConfigErrors, UnknownSectionIsNamed) {

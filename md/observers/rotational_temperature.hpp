@@ -1,0 +1,28 @@
+#pragma once
+// The rotational temperature of rough particles, T_rot = I <|omega|^2> / d_rot (d_rot = 3 in 3D,
+// 1 in 2D; I = q m sigma^2 / 4), beside the translational T of granular_temperature.hpp
+// [Huthmann & Zippelius, Phys. Rev. E 56, R6275 (1997)]. The mean spin is not subtracted: unlike
+// the momentum, the total spin is not conserved by collisions.
+
+#include <stdexcept>
+#include <vector>
+
+#include "md/observers/one_time_recorder.hpp"
+
+namespace haff::md {
+
+template <int D>
+class RotationalTemperatureRecorder final : public OneTimeRecorder<D> {
+ public:
+  RotationalTemperatureRecorder(Clock clock, std::vector<double> points)
+      : OneTimeRecorder<D>(clock, std::move(points), 1) {}
+
+ protected:
+  void measure(const View<D>& view, double* out) override {
+    if (!view.has_spins())
+      throw std::logic_error("rotational_temperature needs rough particles (production.rule = \"rough\")");
+    out[0] = view.rotational_temperature();
+  }
+};
+
+}  // namespace haff::md
