@@ -4,7 +4,6 @@
 // [Huthmann & Zippelius, Phys. Rev. E 56, R6275 (1997)]. The mean spin is not subtracted: unlike
 // the momentum, the total spin is not conserved by collisions.
 
-#include <stdexcept>
 #include <vector>
 
 #include "md/observers/one_time_recorder.hpp"
@@ -18,11 +17,8 @@ class RotationalTemperatureRecorder final : public OneTimeRecorder<D> {
       : OneTimeRecorder<D>(clock, std::move(points), 1) {}
 
  protected:
-  void measure(const View<D>& view, double* out) override {
-    if (!view.has_spins())
-      throw std::logic_error("rotational_temperature needs rough particles (production.rule = \"rough\")");
-    out[0] = view.rotational_temperature();
-  }
+  // NaN for smooth particles (the configuration refuses the observable without the rough rule).
+  void measure(const View<D>& view, double* out) override { out[0] = view.rotational_temperature(); }
 };
 
 }  // namespace haff::md

@@ -45,7 +45,8 @@ void check_round_trip() {
   c.system.n = 0.05;
   c.sampling.structure.mesh = 8;
   const auto init = make_initial_state<D>(300, 0.05, Placement::random, 1.0, 21);
-  Engine<D, ConstantRestitution> whole(init, ConstantRestitution(0.9));
+  // Rough particles, so that every observable, rotational_temperature included, has samples.
+  Engine<D, RoughSpheres<D>> whole(init, RoughSpheres<D>(0.9, 0.3));
   auto a = all_recorders<D>(c);
   for (auto& r : a) {
     r->start(whole.view());
@@ -56,7 +57,7 @@ void check_round_trip() {
   for (std::size_t k = 0; k < a.size(); ++k) a[k]->save(saved, "recorder/" + std::to_string(k));
   whole.run(StopCondition::at_tau(6.0));
 
-  Engine<D, ConstantRestitution> restored(saved, ConstantRestitution(1.0));
+  Engine<D, RoughSpheres<D>> restored(saved, RoughSpheres<D>());
   auto b = all_recorders<D>(c);
   for (std::size_t k = 0; k < b.size(); ++k) {
     b[k]->load(saved, "recorder/" + std::to_string(k));

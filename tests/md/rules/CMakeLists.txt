@@ -3,3 +3,8 @@ haff_add_gtest(haff-test-rules
   SOURCES test_rough_spheres.cpp
   LIBS haff::md_core
   LABELS unit)
+# Against kinetic theory with fixed seeds (a few seconds).
+haff_add_gtest(haff-test-rules-physics
+  SOURCES test_rough_physics.cpp
+  LIBS haff::md_core
+  LABELS statistical)
