@@ -50,6 +50,8 @@ struct SystemConfig {
   double mass = 1.0;
   std::int64_t seed = 1;
   Solver solver = Solver::edmd;
+  // Rough spheres: moment of inertia I = inertia_q m sigma^2 / 4; set exactly when the rule is rough.
+  std::optional<double> inertia_q;
 
   // Box edge lengths: `box` when given, else the cube of volume N / n.
   [[nodiscard]] std::vector<double> box_edges() const;
@@ -76,7 +78,8 @@ struct EquilibrationConfig {
 struct ProductionConfig {
   CollisionRule rule = CollisionRule::named("constant");
   double r = 1.0;
-  std::optional<double> t_c;  // TC model duration; set exactly when rule == tc
+  std::optional<double> t_c;   // TC model duration; set exactly when rule == tc
+  std::optional<double> beta;  // tangential restitution of rough spheres; set exactly when rule == rough
   // The run stops at whichever of these comes first; at least one is set.
   std::optional<double> tau_max;
   std::optional<double> t_max;

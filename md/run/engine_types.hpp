@@ -40,7 +40,8 @@ decltype(auto) dispatch_thermostat(const config::RunConfig& c, F&& f) {
 
 template <int D, class F>
 decltype(auto) dispatch_rule(const config::RunConfig& c, F&& f) {
-  return with_type_at<Rules>(c.production.rule.index, [&]<class Rule>() { return dispatch_thermostat<D, Rule>(c, f); });
+  return with_type_at<Rules<D>>(c.production.rule.index,
+                                [&]<class Rule>() { return dispatch_thermostat<D, Rule>(c, f); });
 }
 
 // Calls f.template operator()<D, Rule, Thermostat>() for the configuration's types; throws

@@ -89,7 +89,7 @@ class RealisationRun {
       equilibration_events_ = engine_->counters().events;
       // The paper's protocol: production starts from the equilibrated state with the clock at 0.
       engine_->reset_clock();
-      Ops::set_restitution(*engine_, c_.production.r);
+      Ops::start_production(*engine_, c_);
       engine_->start_thermostat();
       phase_ = Phase::production;
       make_recorders();

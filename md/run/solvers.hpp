@@ -24,11 +24,13 @@
 
 namespace haff::md::run {
 
-// The parameters of the production rule with restitution r (r = 1 for the elastic equilibration).
-inline RuleParameters rule_parameters(const config::RunConfig& c, double r) {
+// The parameters of the rule in the elastic equilibration (r = 1, smooth) or in production.
+inline RuleParameters rule_parameters(const config::RunConfig& c, bool production) {
   RuleParameters p;
-  p.r = r;
+  p.r = production ? c.production.r : 1.0;
   p.t_c = c.production.t_c.value_or(0.0);
+  p.beta = production ? c.production.beta.value_or(-1.0) : -1.0;
+  p.inertia_q = c.system.inertia_q.value_or(p.inertia_q);
   return p;
 }
 
@@ -48,8 +50,18 @@ inline ThermostatParameters thermostat_parameters(const config::RunConfig& c, st
 // Thermostat(thermostat_parameters(...)) (the concepts in md/rules/rule.hpp and
 // md/thermostats/thermostat.hpp require the constructors).
 template <class Rule>
-Rule make_rule(const config::RunConfig& c, double r) {
-  return Rule(rule_parameters(c, r));
+Rule make_rule(const config::RunConfig& c) {
+  return Rule(rule_parameters(c, false));
+}
+
+// Switches a solver's rule to production: its restitution, and the parameters beyond it of a rule
+// that has them (set_production_parameters).
+template <class Rule>
+void start_production_rule(Rule& rule, const config::RunConfig& c) {
+  if constexpr (requires { rule.set_production_parameters(RuleParameters{}); })
+    rule.set_production_parameters(rule_parameters(c, true));
+  else
+    rule.set_restitution(c.production.r);
 }
 template <class Thermostat>
 Thermostat make_thermostat(const config::RunConfig& c, std::int64_t realisation) {
@@ -99,13 +111,12 @@ struct SolverOps<Engine<D, Rule, Thermostat>> {
   static constexpr int dimension = D;
 
   static std::unique_ptr<Sim> build(const config::RunConfig& c, std::int64_t r) {
-    return std::make_unique<Sim>(engine_initial_state<D>(c, r), make_rule<Rule>(c, 1.0),
-                                 make_thermostat<Thermostat>(c, r));
+    return std::make_unique<Sim>(engine_initial_state<D>(c, r), make_rule<Rule>(c), make_thermostat<Thermostat>(c, r));
   }
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
-    return std::make_unique<Sim>(s, make_rule<Rule>(c, 1.0), make_thermostat<Thermostat>(c, r));
+    return std::make_unique<Sim>(s, make_rule<Rule>(c), make_thermostat<Thermostat>(c, r));
   }
-  static void set_restitution(Sim& sim, double r) { sim.rule().set_restitution(r); }
+  static void start_production(Sim& sim, const config::RunConfig& c) { start_production_rule(sim.rule(), c); }
 };
 
 // DSMC of the homogeneous Boltzmann-Enskog equation.
@@ -123,7 +134,7 @@ struct SolverOps<dsmc::Simulation<D, Kernel, Thermostat>> {
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
     return std::make_unique<Sim>(s, make_thermostat<Thermostat>(c, r));
   }
-  static void set_restitution(Sim& sim, double r) { sim.set_restitution(r); }
+  static void start_production(Sim& sim, const config::RunConfig& c) { sim.set_restitution(c.production.r); }
 };
 
 }  // namespace haff::md::run

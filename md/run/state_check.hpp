@@ -9,9 +9,9 @@
 
 #include <cstdint>
 
+#include "md/common/state_arrays.hpp"
 #include "md/config/config.hpp"
 #include "md/observers/snapshots.hpp"
-#include "md/common/state_arrays.hpp"
 
 namespace haff::md::run {
 

@@ -21,7 +21,9 @@ namespace haff::md::contracts {
 
 // Keys a rule needs beyond production.r; a rule with required keys adds them here.
 inline std::string rule_keys(const std::string& rule) {
-  return rule == "tc" ? "t_c = 0.001\n" : "";
+  if (rule == "tc") return "t_c = 0.001\n";
+  if (rule == "rough") return "beta = 0.4\n";
+  return "";
 }
 
 inline std::string case_toml(int d, const std::string& solver, const std::string& scheme, const std::string& rule,
@@ -61,7 +63,8 @@ struct Case {
   }
 };
 
-// The cases, one list of Case<Sim> per rule and per thermostat, joined into ::testing::Types.
+// The cases: every rule on the cell engine in 3D and 2D and on the windowed engine in 3D; every
+// thermostat on both engine schemes and on DSMC. Joined into one ::testing::Types.
 template <class... Lists>
 struct Join;
 template <class... Ts>
@@ -71,20 +74,20 @@ struct Join<TypeList<Ts...>> {
 template <class... As, class... Bs, class... Rest>
 struct Join<TypeList<As...>, TypeList<Bs...>, Rest...> : Join<TypeList<As..., Bs...>, Rest...> {};
 
-template <class Rule>
-using RuleCases = TypeList<Case<Engine<3, Rule, NoThermostat<3>>>, Case<Engine<2, Rule, WhiteNoise<2>>>,
-                           Case<windows::Engine<3, Rule, WhiteNoise<3>>>>;
 template <template <int> class Thermostat>
 using ThermostatCases = TypeList<Case<Engine<3, ConstantRestitution, Thermostat<3>>>,
                                  Case<windows::Engine<2, ConstantRestitution, Thermostat<2>>>,
                                  Case<dsmc::Simulation<3, dsmc::HardSphereKernel<3>, Thermostat<3>>>,
                                  Case<dsmc::Simulation<2, dsmc::HardSphereKernel<2>, Thermostat<2>>>>;
 
-#define HAFF_TEST_RULE_CASES(R, ...) , RuleCases<R>
+#define HAFF_TEST_RULE_CASES_3D(R, D, ...) \
+  , Case<Engine<3, R, NoThermostat<3>>>, Case<windows::Engine<3, R, WhiteNoise<3>>>
+#define HAFF_TEST_RULE_CASES_2D(R, D, ...) , Case<Engine<2, R, WhiteNoise<2>>>
 #define HAFF_TEST_THERMOSTAT_CASES(T, ...) , ThermostatCases<T>
-using AllCases =
-    Join<TypeList<> HAFF_MD_RULES(HAFF_TEST_RULE_CASES) HAFF_MD_THERMOSTATS(HAFF_TEST_THERMOSTAT_CASES)>::type;
-#undef HAFF_TEST_RULE_CASES
+using AllCases = Join<DropLeadingVoid<TypeList<void HAFF_MD_RULES(HAFF_TEST_RULE_CASES_3D, 3) HAFF_MD_RULES(
+    HAFF_TEST_RULE_CASES_2D, 2)>>::type HAFF_MD_THERMOSTATS(HAFF_TEST_THERMOSTAT_CASES)>::type;
+#undef HAFF_TEST_RULE_CASES_3D
+#undef HAFF_TEST_RULE_CASES_2D
 #undef HAFF_TEST_THERMOSTAT_CASES
 
 template <class List>

@@ -30,7 +30,7 @@ template <int D, class... Thermostats>
 constexpr bool all_model_thermostat(TypeList<Thermostats...>*) {
   return (ThermostatFor<Thermostats, D> && ...);
 }
-static_assert(all_model_rule(static_cast<Rules*>(nullptr)));
+static_assert(all_model_rule(static_cast<Rules<2>*>(nullptr)) && all_model_rule(static_cast<Rules<3>*>(nullptr)));
 static_assert(all_model_thermostat<2>(static_cast<Thermostats<2>*>(nullptr)) &&
               all_model_thermostat<3>(static_cast<Thermostats<3>*>(nullptr)));
 
@@ -47,7 +47,7 @@ class SolverContract : public ::testing::Test {
     auto sim = Ops::build(c, 0);
     sim->run(StopCondition::at_tau(c.equilibration.tau));
     sim->reset_clock();
-    Ops::set_restitution(*sim, c.production.r);
+    Ops::start_production(*sim, c);
     sim->start_thermostat();
     return sim;
   }
