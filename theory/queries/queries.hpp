@@ -1,0 +1,69 @@
+#pragma once
+// The kinetic-theory predictions behind `haff theory steady|haff|ode|vacf|a2|stability --json`,
+// each as the JSON object that the command prints. The command line and the Python module
+// (python/) both call these, so the keys and numbers of the two can never differ.
+//
+// Every function validates its inputs first and throws std::invalid_argument naming the bad
+// parameter (by its option name, e.g. "--model").
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "theory/heating.hpp"
+#include "theory/sonine.hpp"
+#include "theory/statics.hpp"
+
+namespace haff::theory::queries {
+
+// The gas and thermostat every prediction starts from; defaults are the seed paper's (d = 3,
+// n = 0.02, A = 0.001, N = 500000, sigma = m = 1, uniform kick of variance 1/12).
+struct GasInputs {
+  int d = 3;
+  double n = 0.02;
+  double sigma = 1.0;
+  double mass = 1.0;
+  double A = 0.001;
+  long long N = 500000;
+  double noise_variance = uniform_kick_variance;
+  std::string sonine = "linear";  // none, linear, nonlinear
+
+  [[nodiscard]] Gas gas() const;  // validated
+  [[nodiscard]] WhiteNoiseHeating heating() const;
+  [[nodiscard]] SonineApproximation approximation() const;
+  // The "inputs" object every result carries.
+  [[nodiscard]] nlohmann::json inputs() const;
+};
+
+// Heated steady state: Ts, a2, relaxation rates, collision statistics.
+nlohmann::json steady(const GasInputs& in, double r);
+
+// Sonine coefficient a2 of the HCS and of the white-noise state, linear and nonlinear, per r.
+nlohmann::json a2(int d, const std::vector<double>& r);
+
+// Sampling points of a temperature history: collision times `tau`, or real times `t` when
+// `tau` is empty.
+struct TimeGrid {
+  std::vector<double> tau;
+  std::vector<double> t;
+};
+
+// The temperature ODE (CVODE): T, t and a2 along tau (or tau, T, a2 along t); a2_evolution is
+// "constant" or "relaxing" (from a2_initial).
+nlohmann::json ode(const GasInputs& in, double r, double T0, const TimeGrid& grid,
+                   const std::string& a2_evolution = "constant", double a2_initial = 0.0);
+
+// Haff's law of free cooling (closed forms) in t and tau; only the gas part of `in` is used.
+nlohmann::json haff(const GasInputs& in, double r, double T0, const TimeGrid& grid);
+
+// Velocity autocorrelation C(tau_w, tau): decay rates and curves. model: hard-sphere (or
+// hard-spheres) or maxwell; closure: standard, modified or none.
+nlohmann::json vacf(const GasInputs& in, double r, double T0, const std::string& model, const std::string& closure,
+                    const std::vector<double>& tau_w, const std::vector<double>& tau);
+
+// Linear stability of the homogeneous cooling state; with a box edge L > 0 also the box's fate.
+nlohmann::json stability(const GasInputs& in, double r, std::optional<double> L = std::nullopt);
+
+}  // namespace haff::theory::queries
