@@ -23,7 +23,7 @@ add_executable(haff
 )
 add_dependencies(haff haff_git_commit)
 target_include_directories(haff PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(haff PRIVATE haff::validation haff::md haff::theory CLI11::CLI11 fmt::fmt
+target_link_libraries(haff PRIVATE haff::validation haff::md haff::theory haff::theory_queries CLI11::CLI11 fmt::fmt
                                    nlohmann_json::nlohmann_json haff::build_flags)
 if(HAFF_HAVE_MPI)
   target_compile_definitions(haff PRIVATE HAFF_HAVE_MPI=1)

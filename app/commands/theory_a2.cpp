@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include "app/commands/theory_common.hpp"
-#include "theory/sonine.hpp"
 
 namespace haff::app::theory_cli {
 
@@ -16,24 +15,14 @@ void register_a2(CLI::App& theory) {
   cmd->add_option("--r", *r, "Restitution coefficients: list or start:stop:step")->capture_default_str();
   cmd->add_flag("--json", *json, "Print one JSON object");
   cmd->callback([d, r, json] {
-    namespace th = haff::theory;
-    const auto rs = parse_number_list(*r, "--r");
-    nlohmann::json rows = nlohmann::json::array();
+    const nlohmann::json j = haff::theory::queries::a2(*d, parse_number_list(*r, "--r"));
     std::string t = fmt::format("Sonine coefficient a2, d = {}\n  {:>6} {:>14} {:>14} {:>14} {:>14}\n", *d, "r",
                                 "HCS linear", "HCS nonlinear", "WN linear", "WN nonlinear");
-    for (double x : rs) {
-      const double hl = th::a2_linear(*d, x, th::SonineState::homogeneous_cooling);
-      const double hn = th::a2_nonlinear(*d, x, th::SonineState::homogeneous_cooling);
-      const double wl = th::a2_linear(*d, x, th::SonineState::white_noise);
-      const double wn = th::a2_nonlinear(*d, x, th::SonineState::white_noise);
-      rows.push_back({{"r", x},
-                      {"hcs_linear", hl},
-                      {"hcs_nonlinear", hn},
-                      {"white_noise_linear", wl},
-                      {"white_noise_nonlinear", wn}});
-      t += fmt::format("  {:>6.4g} {:>14.8g} {:>14.8g} {:>14.8g} {:>14.8g}\n", x, hl, hn, wl, wn);
-    }
-    emit(*json, {{"d", *d}, {"rows", rows}}, t);
+    for (const auto& row : j.at("rows"))
+      t += fmt::format("  {:>6.4g} {:>14.8g} {:>14.8g} {:>14.8g} {:>14.8g}\n", row.at("r").get<double>(),
+                       row.at("hcs_linear").get<double>(), row.at("hcs_nonlinear").get<double>(),
+                       row.at("white_noise_linear").get<double>(), row.at("white_noise_nonlinear").get<double>());
+    emit(*json, j, t);
   });
 }
 

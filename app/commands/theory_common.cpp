@@ -9,35 +9,6 @@
 
 namespace haff::app::theory_cli {
 
-haff::theory::Gas CommonOptions::gas() const {
-  haff::theory::Gas g{d, n, sigma, mass};
-  haff::theory::validate(g);
-  return g;
-}
-
-haff::theory::WhiteNoiseHeating CommonOptions::heating() const {
-  return {A, noise_variance, N};
-}
-
-haff::theory::SonineApproximation CommonOptions::approximation() const {
-  using haff::theory::SonineApproximation;
-  if (sonine == "none") return SonineApproximation::maxwellian;
-  if (sonine == "linear") return SonineApproximation::linear;
-  if (sonine == "nonlinear") return SonineApproximation::nonlinear;
-  throw std::invalid_argument(fmt::format("--sonine {} is not one of none, linear, nonlinear", sonine));
-}
-
-nlohmann::json CommonOptions::inputs() const {
-  return {{"d", d},
-          {"n", n},
-          {"sigma", sigma},
-          {"mass", mass},
-          {"A", A},
-          {"N", N},
-          {"noise_variance", noise_variance},
-          {"sonine", sonine}};
-}
-
 void add_common_options(CLI::App& cmd, CommonOptions& o, bool heating) {
   cmd.add_option("--d", o.d, "Dimension (2 or 3)")->capture_default_str();
   cmd.add_option("--n", o.n, "Number density N/V in sigma^-d")->capture_default_str();

@@ -9,29 +9,14 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "theory/heating.hpp"
-#include "theory/sonine.hpp"
-#include "theory/statics.hpp"
+#include "theory/queries/queries.hpp"
 
 namespace haff::app::theory_cli {
 
-// Options common to the subcommands; defaults are the seed paper's (d = 3, n = 0.02, A = 0.001,
-// N = 500000, sigma = m = 1, uniform kick of variance 1/12, T0 = 1).
-struct CommonOptions {
-  int d = 3;
-  double n = 0.02;
-  double sigma = 1.0;
-  double mass = 1.0;
-  double A = 0.001;
-  long long N = 500000;
-  double noise_variance = theory::uniform_kick_variance;
-  std::string sonine = "linear";
+// Options common to the subcommands: the gas and thermostat of theory/queries (the seed paper's
+// defaults), and whether to print JSON.
+struct CommonOptions : haff::theory::queries::GasInputs {
   bool json = false;
-
-  haff::theory::Gas gas() const;
-  haff::theory::WhiteNoiseHeating heating() const;
-  haff::theory::SonineApproximation approximation() const;
-  nlohmann::json inputs() const;
 };
 
 // Adds --d --n --sigma --mass --sonine --json, and with heating also --A --N --noise-variance.

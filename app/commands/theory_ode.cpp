@@ -5,8 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/commands/theory_common.hpp"
-#include "theory/haff_law.hpp"
-#include "theory/temperature_ode.hpp"
+#include "theory/temperature_model.hpp"
 
 namespace haff::app::theory_cli {
 
@@ -15,6 +14,12 @@ struct TimeGrid {
   std::string tau;
   std::string t;
 };
+
+// The sampling points the options name: --t when given, else --tau (default 0:1000:100).
+haff::theory::queries::TimeGrid time_grid(const TimeGrid& g) {
+  if (!g.t.empty()) return {{}, parse_number_list(g.t, "--t")};
+  return {parse_number_list(g.tau.empty() ? "0:1000:100" : g.tau, "--tau"), {}};
+}
 
 void add_grid_options(CLI::App& cmd, TimeGrid& g) {
   auto* tau = cmd.add_option("--tau", g.tau, "Collision times: list or start:stop:step (e.g. 0:1000:100)");
@@ -43,46 +48,16 @@ void register_ode(CLI::App& theory) {
       ->capture_default_str();
   cmd->callback([o, r, T0, grid, evolution, a2_initial] {
     namespace th = haff::theory;
-    const auto gas = o->gas();
-    const th::TemperatureModel model = th::make_temperature_model(gas, *r, o->heating(), o->approximation());
-    th::TemperatureOdeOptions opts;
-    if (*evolution == "relaxing")
-      opts.a2_evolution = th::A2Evolution::relaxing;
-    else if (*evolution != "constant")
-      throw std::invalid_argument(fmt::format("--a2-evolution {} is not one of constant, relaxing", *evolution));
-    opts.a2_initial = *a2_initial;
-    th::TemperatureHistory h;
-    if (!grid->t.empty()) {
-      const auto ts = parse_number_list(grid->t, "--t");
-      h = th::integrate_temperature_at_time(model, *T0, ts, opts);
-    } else {
-      const auto taus = parse_number_list(grid->tau.empty() ? "0:1000:100" : grid->tau, "--tau");
-      h = th::integrate_temperature_at_tau(model, *T0, taus, opts);
-    }
-    nlohmann::json j = {{"tau", h.tau},
-                        {"T", h.T},
-                        {"t", h.t},
-                        {"a2", h.a2},
-                        {"r", *r},
-                        {"T0", *T0},
-                        {"heating_rate", model.heating},
-                        {"eps_tau", model.eps_tau()},
-                        {"a2_evolution", *evolution},
-                        {"inputs", o->inputs()}};
-    // The exact closed form in tau (constant a2), for comparison.
-    const bool closed = opts.a2_evolution == th::A2Evolution::constant && (model.heating == 0.0 || *r < 1.0);
-    if (closed) {
-      std::vector<double> exact;
-      for (double tau : h.tau) exact.push_back(th::closed_form_temperature_at_tau(model, *T0, tau));
-      j["T_closed_form"] = exact;
-    }
-    if (model.heating > 0.0 && *r < 1.0) j["Ts"] = th::heated_steady_temperature(model);
+    const nlohmann::json j = th::queries::ode(*o, *r, *T0, time_grid(*grid), *evolution, *a2_initial);
+    // The a2 of the state (the header; with relaxing evolution the a2 column differs from it).
+    const double model_a2 = th::make_temperature_model(o->gas(), *r, o->heating(), o->approximation()).a2;
     std::string t =
         fmt::format("temperature ODE (CVODE)  d = {}, n = {}, r = {}, A = {}, N = {}, T0 = {}, a2 = {:.6g} ({})\n",
-                    o->d, o->n, *r, o->A, o->N, *T0, model.a2, *evolution);
+                    o->d, o->n, *r, o->A, o->N, *T0, model_a2, *evolution);
     t += fmt::format("  {:>12} {:>16} {:>16} {:>12}\n", "tau", "t", "T", "a2");
-    for (std::size_t i = 0; i < h.tau.size(); ++i)
-      t += fmt::format("  {:>12.6g} {:>16.10g} {:>16.10g} {:>12.6g}\n", h.tau[i], h.t[i], h.T[i], h.a2[i]);
+    for (std::size_t i = 0; i < j.at("tau").size(); ++i)
+      t += fmt::format("  {:>12.6g} {:>16.10g} {:>16.10g} {:>12.6g}\n", j["tau"][i].get<double>(),
+                       j["t"][i].get<double>(), j["T"][i].get<double>(), j["a2"][i].get<double>());
     emit(o->json, j, t);
   });
 }
@@ -98,40 +73,15 @@ void register_haff(CLI::App& theory) {
   cmd->add_option("--T0", *T0, "Initial temperature")->capture_default_str();
   add_grid_options(*cmd, *grid);
   cmd->callback([o, r, T0, grid] {
-    namespace th = haff::theory;
-    const auto gas = o->gas();
-    th::WhiteNoiseHeating none{};
-    const th::TemperatureModel model = th::make_temperature_model(gas, *r, none, o->approximation());
-    std::vector<double> tau, t, T;
-    if (!grid->t.empty()) {
-      t = parse_number_list(grid->t, "--t");
-      for (double x : t) {
-        tau.push_back(th::haff_tau_at_time(model, *T0, x));
-        T.push_back(th::haff_temperature_at_time(model, *T0, x));
-      }
-    } else {
-      tau = parse_number_list(grid->tau.empty() ? "0:1000:100" : grid->tau, "--tau");
-      for (double x : tau) {
-        t.push_back(th::haff_time_at_tau(model, *T0, x));
-        T.push_back(th::haff_temperature_at_tau(model, *T0, x));
-      }
-    }
-    const double t0 = th::haff_time_scale(model, *T0);
-    nlohmann::json j = {{"tau", tau},
-                        {"t", t},
-                        {"T", T},
-                        {"t0", std::isinf(t0) ? nlohmann::json(nullptr) : nlohmann::json(t0)},
-                        {"eps_tau", model.eps_tau()},
-                        {"a2", model.a2},
-                        {"r", *r},
-                        {"T0", *T0},
-                        {"inputs", o->inputs()}};
-    std::string s =
-        fmt::format("Haff's law  d = {}, n = {}, r = {}, T0 = {}, a2 (HCS) = {:.6g}, t0 = {:.8g}, eps_tau = {:.8g}\n",
-                    o->d, o->n, *r, *T0, model.a2, t0, model.eps_tau());
+    const nlohmann::json j = haff::theory::queries::haff(*o, *r, *T0, time_grid(*grid));
+    const auto& t0 = j.at("t0");
+    std::string s = fmt::format(
+        "Haff's law  d = {}, n = {}, r = {}, T0 = {}, a2 (HCS) = {:.6g}, t0 = {:.8g}, eps_tau = {:.8g}\n", o->d, o->n,
+        *r, *T0, j.at("a2").get<double>(), t0.is_null() ? INFINITY : t0.get<double>(), j.at("eps_tau").get<double>());
     s += fmt::format("  {:>12} {:>16} {:>16}\n", "tau", "t", "T");
-    for (std::size_t i = 0; i < tau.size(); ++i)
-      s += fmt::format("  {:>12.6g} {:>16.10g} {:>16.10g}\n", tau[i], t[i], T[i]);
+    for (std::size_t i = 0; i < j.at("tau").size(); ++i)
+      s += fmt::format("  {:>12.6g} {:>16.10g} {:>16.10g}\n", j["tau"][i].get<double>(), j["t"][i].get<double>(),
+                       j["T"][i].get<double>());
     emit(o->json, j, s);
   });
 }

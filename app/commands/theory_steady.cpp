@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include "app/commands/theory_common.hpp"
-#include "theory/steady_state.hpp"
 
 namespace haff::app::theory_cli {
 
@@ -13,39 +12,23 @@ void register_steady(CLI::App& theory) {
   add_common_options(*cmd, *o, true);
   cmd->add_option("--r", *r, "Normal restitution coefficient in (0, 1)")->required();
   cmd->callback([o, r] {
-    namespace th = haff::theory;
-    const auto gas = o->gas();
-    const th::SteadyState s = th::steady_state(gas, *r, o->heating(), o->approximation());
-    nlohmann::json j = {
-        {"Ts", s.Ts},
-        {"Ts_maxwellian", s.Ts_maxwellian},
-        {"a2", s.a2},
-        {"relaxation_rate_tau", s.relaxation_rate_tau},
-        {"relaxation_rate_t", s.relaxation_rate_t},
-        {"omega_Ts", s.omega_Ts},
-        {"omega_Ts_maxwellian", s.omega_Ts_maxwellian},
-        {"mean_free_time", s.mean_free_time},
-        {"mean_free_path", s.mean_free_path},
-        {"heating_rate", s.heating_rate},
-        {"eps_tau", s.eps_tau},
-        {"packing_fraction", th::packing_fraction(gas)},
-        {"chi", th::contact_value(gas)},
-        {"r", *r},
-        {"inputs", o->inputs()},
+    const nlohmann::json j = haff::theory::queries::steady(*o, *r);
+    auto row = [&j](const char* label, const char* key) {
+      return fmt::format("  {:<34} {:.10g}\n", label, j.at(key).get<double>());
     };
     std::string t;
     t += fmt::format("heated steady state  d = {}, n = {}, r = {}, A = {}, N = {}, Sonine: {}\n", o->d, o->n, *r, o->A,
                      o->N, o->sonine);
-    t += fmt::format("  {:<34} {:.10g}\n", "Ts (with a2)", s.Ts);
-    t += fmt::format("  {:<34} {:.10g}\n", "Ts (Maxwellian, a2 = 0)", s.Ts_maxwellian);
-    t += fmt::format("  {:<34} {:.10g}\n", "a2 (white-noise thermostat)", s.a2);
-    t += fmt::format("  {:<34} {:.10g}\n", "heating rate H", s.heating_rate);
-    t += fmt::format("  {:<34} {:.10g}\n", "eps_tau", s.eps_tau);
-    t += fmt::format("  {:<34} {:.10g}\n", "relaxation rate per collision", s.relaxation_rate_tau);
-    t += fmt::format("  {:<34} {:.10g}\n", "relaxation rate per unit time", s.relaxation_rate_t);
-    t += fmt::format("  {:<34} {:.10g}\n", "collision frequency omega(Ts)", s.omega_Ts);
-    t += fmt::format("  {:<34} {:.10g}\n", "mean free time", s.mean_free_time);
-    t += fmt::format("  {:<34} {:.10g}\n", "mean free path", s.mean_free_path);
+    t += row("Ts (with a2)", "Ts");
+    t += row("Ts (Maxwellian, a2 = 0)", "Ts_maxwellian");
+    t += row("a2 (white-noise thermostat)", "a2");
+    t += row("heating rate H", "heating_rate");
+    t += row("eps_tau", "eps_tau");
+    t += row("relaxation rate per collision", "relaxation_rate_tau");
+    t += row("relaxation rate per unit time", "relaxation_rate_t");
+    t += row("collision frequency omega(Ts)", "omega_Ts");
+    t += row("mean free time", "mean_free_time");
+    t += row("mean free path", "mean_free_path");
     emit(o->json, j, t);
   });
 }

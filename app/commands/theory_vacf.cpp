@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "app/commands/theory_common.hpp"
-#include "theory/vacf.hpp"
 
 namespace haff::app::theory_cli {
 
@@ -30,69 +29,21 @@ void register_vacf(CLI::App& theory) {
   cmd->add_option("--tau-w", *tau_w, "Waiting times: list or start:stop:step")->capture_default_str();
   cmd->add_option("--tau", *tau, "Collision times tau >= tau_w: list or start:stop:step")->capture_default_str();
   cmd->callback([o, r, T0, model_name, closure_name, tau_w, tau] {
-    namespace th = haff::theory;
-    th::VacfModel model;
-    if (*model_name == "hard-sphere" || *model_name == "hard-spheres")
-      model = th::VacfModel::hard_spheres;
-    else if (*model_name == "maxwell")
-      model = th::VacfModel::maxwell_molecules;
-    else
-      throw std::invalid_argument(fmt::format("--model {} is not one of hard-sphere, maxwell", *model_name));
-    th::VacfSonineClosure closure;
-    if (*closure_name == "standard")
-      closure = th::VacfSonineClosure::standard;
-    else if (*closure_name == "modified")
-      closure = th::VacfSonineClosure::modified;
-    else if (*closure_name == "none")
-      closure = th::VacfSonineClosure::none;
-    else
-      throw std::invalid_argument(fmt::format("--closure {} is not one of standard, modified, none", *closure_name));
-    const auto gas = o->gas();
-    const auto approx = o->approximation();
-    // The hard-sphere temperature history (CVODE) gives T(tau_w) and t(tau) for either rate.
-    const th::TemperatureModel tm = th::make_temperature_model(gas, *r, o->heating(), approx);
-    const double gamma = th::vacf_decay_rate(model, o->d, *r, tm.a2, closure, approx);
-    const auto tau_w_list = parse_number_list(*tau_w, "--tau-w");
-    const auto tau_list = parse_number_list(*tau, "--tau");
-    const auto curves = th::vacf_curves(tm, *T0, gamma, tau_w_list, tau_list, gas.mass);
-
-    nlohmann::json jc = nlohmann::json::array();
-    for (const auto& c : curves)
-      jc.push_back({{"tau_w", c.tau_w},
-                    {"t_w", c.t_w},
-                    {"T_w", c.T_w},
-                    {"tau", c.tau},
-                    {"lag", c.lag},
-                    {"t", c.t},
-                    {"C", c.C},
-                    {"C_normalised", c.C_normalised}});
-    nlohmann::json j = {
-        {"gamma", gamma},
-        {"gamma_maxwellian", th::vacf_decay_rate(model, o->d, *r, 0.0, th::VacfSonineClosure::none, approx)},
-        {"gamma_standard", th::vacf_decay_rate(model, o->d, *r, tm.a2, th::VacfSonineClosure::standard, approx)},
-        {"gamma_initial_slope", th::vacf_decay_rate(model, o->d, *r, tm.a2, th::VacfSonineClosure::modified, approx)},
-        {"a2", tm.a2},
-        {"model", *model_name},
-        {"closure", *closure_name},
-        {"temperature_history",
-         tm.heating > 0.0 ? "heated hard-sphere ODE (CVODE)" : "free cooling, hard-sphere ODE (CVODE)"},
-        {"r", *r},
-        {"T0", *T0},
-        {"curves", jc},
-        {"inputs", o->inputs()},
-    };
-    if (tm.heating == 0.0 && *r < 1.0)
-      j["free_cooling_identity_exponent"] = th::free_cooling_identity_exponent(model, o->d, *r, tm.a2, closure, approx);
+    const nlohmann::json j =
+        haff::theory::queries::vacf(*o, *r, *T0, *model_name, *closure_name, parse_number_list(*tau_w, "--tau-w"),
+                                    parse_number_list(*tau, "--tau"));
     std::string t = fmt::format("velocity autocorrelation  model = {}, closure = {}, d = {}, r = {}, a2 = {:.6g}\n",
-                                *model_name, *closure_name, o->d, *r, tm.a2);
-    t += fmt::format("  decay rate per collision gamma = {:.10g}   (Maxwellian level {:.10g})\n", gamma,
-                     j["gamma_maxwellian"].get<double>());
-    for (const auto& c : curves) {
-      t += fmt::format("  tau_w = {} (t_w = {:.8g}, T_w = {:.8g})\n", c.tau_w, c.t_w, c.T_w);
+                                *model_name, *closure_name, o->d, *r, j.at("a2").get<double>());
+    t += fmt::format("  decay rate per collision gamma = {:.10g}   (Maxwellian level {:.10g})\n",
+                     j.at("gamma").get<double>(), j.at("gamma_maxwellian").get<double>());
+    for (const auto& c : j.at("curves")) {
+      t += fmt::format("  tau_w = {} (t_w = {:.8g}, T_w = {:.8g})\n", c.at("tau_w").get<double>(),
+                       c.at("t_w").get<double>(), c.at("T_w").get<double>());
       t += fmt::format("    {:>10} {:>10} {:>14} {:>14} {:>14}\n", "tau", "lag", "t", "C", "C/C(tau_w)");
-      for (std::size_t i = 0; i < c.tau.size(); ++i)
-        t += fmt::format("    {:>10.6g} {:>10.6g} {:>14.8g} {:>14.8g} {:>14.8g}\n", c.tau[i], c.lag[i], c.t[i], c.C[i],
-                         c.C_normalised[i]);
+      for (std::size_t i = 0; i < c.at("tau").size(); ++i)
+        t += fmt::format("    {:>10.6g} {:>10.6g} {:>14.8g} {:>14.8g} {:>14.8g}\n", c["tau"][i].get<double>(),
+                         c["lag"][i].get<double>(), c["t"][i].get<double>(), c["C"][i].get<double>(),
+                         c["C_normalised"][i].get<double>());
     }
     emit(o->json, j, t);
   });

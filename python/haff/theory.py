@@ -1,0 +1,179 @@
+"""haff.theory: the kinetic-theory predictions of `haff theory steady|a2|ode|haff|vacf|stability`.
+
+Each function returns the mapping that ``haff theory <name> --json`` prints, with the same keys
+and the same numbers: both come from one C++ function per command (theory/queries/). Lists of
+numbers come back as numpy arrays.
+
+Scalar parameters (r, n, A, N, T0, ...) also accept numpy arrays (or lists): the prediction is
+then computed for every element of their broadcast shape, and every number in the mapping
+becomes an array of that shape (followed by its own shape, e.g. [len(r), len(tau)] for ode's T).
+For example ``haff.theory.steady(r=np.linspace(0.7, 0.95, 6))["Ts"]`` gives Ts for six r.
+
+The gas and thermostat parameters, with the command line's defaults (the seed paper's):
+d = 3, n = 0.02, sigma = 1, mass = 1, A = 0.001, N = 500000, noise_variance = 1/12 (uniform
+kick), sonine = "linear" ("none", "linear" or "nonlinear"). A bad value raises ValueError
+naming the parameter as the command line does (e.g. "--model").
+"""
+import json as _json
+
+import numpy as _np
+
+from . import _haff
+
+__all__ = ["steady", "a2", "ode", "haff", "vacf", "stability", "defaults"]
+
+_GAS = ("d", "n", "sigma", "mass", "A", "N", "noise_variance", "sonine")
+_NO_HEATING = ("d", "n", "sigma", "mass", "sonine")
+_INTEGERS = ("d", "N")
+
+
+def defaults():
+    """The default gas and thermostat parameters (the command line's)."""
+    return _json.loads(_haff.theory_defaults())
+
+
+def _grid(start, stop, step):
+    """The points of the command line's start:stop:step, computed the same way."""
+    count = int(_np.floor((stop - start) / step + 1e-9))
+    points = [start + i * step for i in range(count + 1)]
+    if abs((stop - start) / step - count) < 1e-9:
+        points[-1] = stop
+    return points
+
+
+def _numbers(x):
+    """JSON lists of numbers (null for a non-finite value) as float arrays, recursively."""
+    if isinstance(x, dict):
+        return {k: _numbers(v) for k, v in x.items()}
+    if isinstance(x, list):
+        if all(v is None or (isinstance(v, (int, float)) and not isinstance(v, bool)) for v in x):
+            return _np.array([_np.nan if v is None else v for v in x], dtype=float)
+        return [_numbers(v) for v in x]
+    return x
+
+
+def _stack(values, shape):
+    """The results for every point of `shape` (flattened, C order) as one mapping of arrays."""
+    first = values[0]
+    if isinstance(first, dict):
+        return {k: _stack([v[k] for v in values], shape) for k in first}
+    if isinstance(first, list):
+        return [_stack([v[i] for v in values], shape) for i in range(len(first))]
+    if isinstance(first, str):
+        if all(v == first for v in values):
+            return first
+        return _np.array(values, dtype=object).reshape(shape)
+    if first is None or isinstance(first, (bool, int, float)):
+        if isinstance(first, bool):
+            return _np.array(values, dtype=bool).reshape(shape)
+        return _np.array([_np.nan if v is None else v for v in values], dtype=float).reshape(shape)
+    arrays = [_np.asarray(v) for v in values]
+    return _np.stack(arrays).reshape(tuple(shape) + arrays[0].shape)
+
+
+def _evaluate(call, scalars):
+    """call(**scalars) for scalar inputs; over the broadcast shape when some are arrays."""
+    given = {k: v for k, v in scalars.items() if v is not None}
+    arrays = {k: _np.asarray(v) for k, v in given.items() if not isinstance(v, str) and _np.ndim(v) > 0}
+    if not arrays:
+        return _numbers(_json.loads(call(**given)))
+    shape = _np.broadcast_shapes(*(a.shape for a in arrays.values()))
+    grids = {k: _np.broadcast_to(a, shape).ravel() for k, a in arrays.items()}
+    values = []
+    for i in range(int(_np.prod(shape))):
+        point = dict(given)
+        for k, g in grids.items():
+            point[k] = int(g[i]) if k in _INTEGERS else float(g[i])
+        values.append(_numbers(_json.loads(call(**point))))
+    return _stack(values, shape)
+
+
+def _call_with_gas(native, gas_keys):
+    def call(**point):
+        gas = {k: point.pop(k) for k in gas_keys if k in point}
+        return native(gas, **point)
+    return call
+
+
+def steady(r, *, d=None, n=None, sigma=None, mass=None, A=None, N=None, noise_variance=None, sonine=None):
+    """Heated steady state (``haff theory steady --json``): Ts (with a2), Ts_maxwellian, a2,
+    heating_rate, eps_tau, relaxation_rate_tau and _t, omega_Ts, mean_free_time, mean_free_path,
+    packing_fraction, chi, r and the inputs.
+
+    >>> haff.theory.steady(d=3, n=0.02, r=0.8, A=0.001, N=500000)["Ts"]
+    """
+    gas = dict(d=d, n=n, sigma=sigma, mass=mass, A=A, N=N, noise_variance=noise_variance, sonine=sonine)
+    return _evaluate(_call_with_gas(_haff.theory_steady, _GAS), dict(gas, r=r))
+
+
+def a2(r=(0.8, 0.85, 0.9, 0.95), *, d=3):
+    """Sonine coefficient a2 (``haff theory a2 --json``): {"d", "rows"}, one row per r with
+    hcs_linear, hcs_nonlinear, white_noise_linear, white_noise_nonlinear."""
+    rs = [float(x) for x in _np.atleast_1d(_np.asarray(r, dtype=float)).ravel()]
+    return _numbers(_json.loads(_haff.theory_a2(int(d), rs)))
+
+
+def _times(tau, t, default):
+    if tau is not None and t is not None:
+        raise ValueError("give tau or t, not both (as --tau and --t)")
+    if t is not None:
+        return [], [float(x) for x in _np.atleast_1d(t)]
+    if tau is None:
+        tau = default
+    return [float(x) for x in _np.atleast_1d(tau)], []
+
+
+def ode(r, *, T0=1.0, tau=None, t=None, a2_evolution="constant", a2_initial=0.0, d=None, n=None, sigma=None,
+        mass=None, A=None, N=None, noise_variance=None, sonine=None):
+    """The temperature ODE by CVODE (``haff theory ode --json``): T, t and a2 at the collision
+    times `tau` (default 0, 100, ..., 1000), or tau, T and a2 at the real times `t`; also
+    T_closed_form (constant a2), Ts (heated), heating_rate, eps_tau. a2_evolution: "constant"
+    or "relaxing" (a2 follows its moment equation from a2_initial)."""
+    taus, ts = _times(tau, t, _grid(0.0, 1000.0, 100.0))
+    gas = dict(d=d, n=n, sigma=sigma, mass=mass, A=A, N=N, noise_variance=noise_variance, sonine=sonine)
+
+    def call(**p):
+        g = {k: p.pop(k) for k in _GAS if k in p}
+        return _haff.theory_ode(g, p["r"], p["T0"], taus, ts, a2_evolution, p["a2_initial"])
+    return _evaluate(call, dict(gas, r=r, T0=T0, a2_initial=a2_initial))
+
+
+def haff(r, *, T0=1.0, tau=None, t=None, d=None, n=None, sigma=None, mass=None, sonine=None):
+    """Haff's law of free cooling in closed form (``haff theory haff --json``): T and t at `tau`
+    (default 0, 100, ..., 1000) or T and tau at `t`, t0, eps_tau, a2."""
+    taus, ts = _times(tau, t, _grid(0.0, 1000.0, 100.0))
+    gas = dict(d=d, n=n, sigma=sigma, mass=mass, sonine=sonine)
+
+    def call(**p):
+        g = {k: p.pop(k) for k in _NO_HEATING if k in p}
+        return _haff.theory_haff(g, p["r"], p["T0"], taus, ts)
+    return _evaluate(call, dict(gas, r=r, T0=T0))
+
+
+def vacf(r, *, T0=1.0, model="hard-sphere", closure="standard", tau_w=(0.0,), tau=None, d=None, n=None,
+         sigma=None, mass=None, A=None, N=None, noise_variance=None, sonine=None):
+    """Velocity autocorrelation (``haff theory vacf --json``): the decay rate per collision gamma
+    (and gamma_maxwellian, gamma_standard, gamma_initial_slope), a2, and one curve per waiting
+    time in `tau_w` with tau_w, t_w, T_w and tau, lag, t, C, C_normalised at the collision times
+    `tau` >= tau_w (default 0, 10, ..., 300). model: "hard-sphere" or "maxwell"; closure:
+    "standard", "modified" or "none"."""
+    tau_list = [float(x) for x in _np.atleast_1d(_grid(0.0, 300.0, 10.0) if tau is None else tau)]
+    tau_w_list = [float(x) for x in _np.atleast_1d(tau_w)]
+    gas = dict(d=d, n=n, sigma=sigma, mass=mass, A=A, N=N, noise_variance=noise_variance, sonine=sonine)
+
+    def call(**p):
+        g = {k: p.pop(k) for k in _GAS if k in p}
+        return _haff.theory_vacf(g, p["r"], p["T0"], model, closure, tau_w_list, tau_list)
+    return _evaluate(call, dict(gas, r=r, T0=T0))
+
+
+def stability(r, *, L=None, d=None, n=None, sigma=None, mass=None, sonine=None):
+    """Linear stability of the homogeneous cooling state (``haff theory stability --json``):
+    critical wave numbers and lengths (k_c_shear, k_c_heat, L_c_shear, L_c_heat, ...), the dilute
+    transport coefficients, and with a box edge L the box's fate ("box", "unstable")."""
+    gas = dict(d=d, n=n, sigma=sigma, mass=mass, sonine=sonine)
+
+    def call(**p):
+        g = {k: p.pop(k) for k in _NO_HEATING if k in p}
+        return _haff.theory_stability(g, p["r"], p.get("L"))
+    return _evaluate(call, dict(gas, r=r, L=L))

@@ -1,0 +1,52 @@
+"""haff.validate: the validation suite (docs/validation.md) from Python."""
+import json as _json
+import os as _os
+
+from . import _haff
+
+__all__ = ["validate", "Checks"]
+
+
+class Checks(list):
+    """The checks of a validation run, each a dict as in summary.json's details: name, scenario,
+    observable, estimator, prediction, measured, stderr, predicted, tolerance, z, status ("pass",
+    "fail", "deviation", "skipped"), distribution, dof, k, false_alarm, model terms, note.
+    Also: ``counts`` (per status), ``failed`` (any check failed), ``synthetic``, ``tier``."""
+
+    def __init__(self, summary):
+        super().__init__(summary["checks"])
+        self.counts = summary["counts"]
+        self.failed = summary["failed"]
+        self.synthetic = summary["synthetic"]
+        self.tier = summary["tier"]
+        self.simulator = summary["simulator"]
+
+    def by_name(self):
+        """{check name: check}."""
+        return {c["name"]: c for c in self}
+
+
+def validate(tier="quick", *, only=(), simulator="haff", threads=0, sets=(), report=None, plots=False,
+             scenarios=None, log=None, synthetic_bias=None):
+    """Runs the validation scenarios of `tier` ("quick", "standard" or "full") as
+    ``haff validate --tier TIER`` does and returns their checks (haff.Checks, a list of dicts).
+
+    only: scenario or variant names to run (default all); simulator: "haff" (this build's
+    solvers) or "synthetic" (data drawn around the theory: a self-test of the harness);
+    threads: ensemble threads (0: each scenario's); sets: "key=value" overrides for every
+    scenario; report: a directory to write the report to (report.html, summary.json, ...), with
+    figures when plots=True; log: a callable receiving the progress lines (print for the command
+    line's); synthetic_bias: with simulator="synthetic", systematic errors to inject, e.g.
+    {"vacf_rate": 0.3} (cooling_rate, vacf_rate, collision_rate, pressure, a2, temperature), to
+    see the harness fail. The quick tier takes minutes; Ctrl-C takes effect once the suite has finished.
+    """
+    if isinstance(only, str):
+        only = [only]
+    if isinstance(sets, str):
+        sets = [sets]
+    args = dict(tier=tier, only=list(only), simulator=simulator, threads=int(threads), sets=list(sets),
+                report="" if report is None else _os.fspath(report), plots=bool(plots), log=log,
+                synthetic_bias=dict(synthetic_bias or {}))
+    if scenarios is not None:
+        args["scenarios"] = _os.fspath(scenarios)
+    return Checks(_json.loads(_haff.validate(**args)))

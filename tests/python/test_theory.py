@@ -1,0 +1,112 @@
+"""haff.theory against `haff theory ... --json`: the same keys and bit-for-bit the same numbers,
+scalar calls and numpy-array calls alike."""
+import numpy as np
+import pytest
+
+import haff
+from conftest import cli, cli_json
+
+
+def same(python, json_value, where="result"):
+    """Asserts that a haff.theory result equals the command line's JSON (lists as arrays, null
+    as NaN), exactly."""
+    if isinstance(json_value, dict):
+        assert isinstance(python, dict), where
+        assert sorted(python) == sorted(json_value), f"{where}: keys differ"
+        for k in json_value:
+            same(python[k], json_value[k], f"{where}.{k}")
+    elif isinstance(json_value, list) and json_value and isinstance(json_value[0], dict):
+        assert len(python) == len(json_value), where
+        for i, (a, b) in enumerate(zip(python, json_value)):
+            same(a, b, f"{where}[{i}]")
+    elif isinstance(json_value, list):
+        expected = np.array([np.nan if v is None else v for v in json_value], dtype=float)
+        got = np.asarray(python, dtype=float)
+        assert got.shape == expected.shape, where
+        assert np.array_equal(got, expected, equal_nan=True), f"{where}: {got} != {expected}"
+    else:
+        assert python == json_value or (json_value is None and python is None), f"{where}: {python!r} != {json_value!r}"
+
+
+def test_steady_matches_cli():
+    expected = cli_json("theory", "steady", "--d", 3, "--n", 0.02, "--r", 0.8, "--A", 0.001, "--N", 500000)
+    same(haff.theory.steady(d=3, n=0.02, r=0.8, A=0.001, N=500000), expected)
+
+
+def test_steady_defaults_are_the_cli_defaults():
+    same(haff.theory.steady(r=0.85), cli_json("theory", "steady", "--r", 0.85))
+
+
+def test_steady_2d_nonlinear_matches_cli():
+    expected = cli_json("theory", "steady", "--d", 2, "--n", 0.05, "--r", 0.7, "--A", 0.01, "--N", 1000,
+                        "--sonine", "nonlinear", "--sigma", 1.5, "--mass", 2)
+    same(haff.theory.steady(d=2, n=0.05, r=0.7, A=0.01, N=1000, sonine="nonlinear", sigma=1.5, mass=2), expected)
+
+
+def test_steady_over_an_array_of_r_gives_the_cli_numbers_per_element():
+    rs = np.array([0.7, 0.8, 0.9, 0.95])
+    out = haff.theory.steady(r=rs, n=0.03)
+    assert out["Ts"].shape == (4,)
+    for i, r in enumerate(rs):
+        one = cli_json("theory", "steady", "--r", repr(float(r)), "--n", 0.03)
+        assert out["Ts"][i] == one["Ts"]
+        assert out["a2"][i] == one["a2"]
+        assert out["inputs"]["n"][i] == one["inputs"]["n"]
+    assert out["inputs"]["sonine"] == "linear"
+
+
+def test_broadcasting_two_arrays():
+    out = haff.theory.steady(r=np.array([[0.8], [0.9]]), A=np.array([0.001, 0.002, 0.004]))
+    assert out["Ts"].shape == (2, 3)
+    assert out["Ts"][1, 2] == haff.theory.steady(r=0.9, A=0.004)["Ts"]
+    # More heating, hotter steady state: the arrays are not mixed up.
+    assert np.all(np.diff(out["Ts"], axis=1) > 0)
+
+
+def test_a2_matches_cli():
+    same(haff.theory.a2(r=[0.6, 0.8, 0.9], d=2), cli_json("theory", "a2", "--d", 2, "--r", "0.6,0.8,0.9"))
+    same(haff.theory.a2(), cli_json("theory", "a2"))
+
+
+def test_ode_matches_cli():
+    same(haff.theory.ode(r=0.8, T0=1.0), cli_json("theory", "ode", "--r", 0.8))
+    same(haff.theory.ode(r=0.9, tau=[0, 5, 50], a2_evolution="relaxing", a2_initial=0.01, A=0.0),
+         cli_json("theory", "ode", "--r", 0.9, "--tau", "0,5,50", "--a2-evolution", "relaxing",
+                  "--a2-initial", 0.01, "--A", 0))
+    same(haff.theory.ode(r=0.85, t=[0, 10, 100]), cli_json("theory", "ode", "--r", 0.85, "--t", "0,10,100"))
+
+
+def test_ode_over_r_stacks_histories():
+    out = haff.theory.ode(r=np.array([0.8, 0.9]), tau=[0, 100, 400])
+    assert out["T"].shape == (2, 3)
+    assert np.array_equal(out["T"][1], haff.theory.ode(r=0.9, tau=[0, 100, 400])["T"])
+
+
+def test_haff_law_matches_cli():
+    same(haff.theory.haff(r=0.9, tau=[0, 10, 100]), cli_json("theory", "haff", "--r", 0.9, "--tau", "0,10,100"))
+    same(haff.theory.haff(r=1.0), cli_json("theory", "haff", "--r", 1.0))  # t0 is null (infinite)
+
+
+def test_vacf_matches_cli():
+    same(haff.theory.vacf(r=0.8, tau_w=[0, 50], tau=[50, 100, 200]),
+         cli_json("theory", "vacf", "--r", 0.8, "--tau-w", "0,50", "--tau", "50,100,200"))
+    same(haff.theory.vacf(r=0.9, model="maxwell", closure="none", A=0.0),
+         cli_json("theory", "vacf", "--r", 0.9, "--model", "maxwell", "--closure", "none", "--A", 0))
+
+
+def test_stability_matches_cli():
+    same(haff.theory.stability(r=0.9), cli_json("theory", "stability", "--r", 0.9))
+    same(haff.theory.stability(r=0.8, L=200.0, n=0.05), cli_json("theory", "stability", "--r", 0.8, "--L", 200,
+                                                                  "--n", 0.05))
+
+
+def test_bad_parameters_raise_the_cli_message():
+    p = cli("theory", "vacf", "--r", 0.8, "--model", "soft", check=False)
+    assert p.returncode != 0
+    with pytest.raises(ValueError, match="--model soft is not one of hard-sphere, maxwell") as e:
+        haff.theory.vacf(r=0.8, model="soft")
+    assert str(e.value) in p.stderr
+    with pytest.raises(ValueError, match="--sonine"):
+        haff.theory.steady(r=0.8, sonine="cubic")
+    with pytest.raises(ValueError):
+        haff.theory.steady(r=0.8, d=4)
