@@ -47,7 +47,7 @@ void bind_config(py::module_& m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const md::config::ConfigError& e) {
-      py::object instance = config_error(e.what());
+      py::object instance = py::reinterpret_borrow<py::object>(config_error.ptr())(e.what());
       instance.attr("errors") = py::cast(e.errors());
       PyErr_SetObject(config_error.ptr(), instance.ptr());
     }

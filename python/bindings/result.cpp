@@ -28,12 +28,12 @@ std::filesystem::path Result::write(const std::filesystem::path& file, bool forc
   run.results = results;
   run.snapshots = snapshots;
   run.totals = totals;
-  auto provenance = md::io::Provenance::now(command_line);
-  provenance.notes.emplace("threads", std::to_string(md::stats::thread_count(c.ensemble.threads)));
-  provenance.notes.emplace("mpi_ranks", "1");
-  provenance.notes.emplace("written_by", "the Python module haff (Result.write)");
-  if (path) provenance.notes.emplace("read_from", path->string());
-  return md::run::write_output(c, run, std::move(provenance), force, wall_s);
+  auto record = md::io::Provenance::now(command_line);
+  record.notes.emplace("threads", std::to_string(md::stats::thread_count(c.ensemble.threads)));
+  record.notes.emplace("mpi_ranks", "1");
+  record.notes.emplace("written_by", "the Python module haff (Result.write)");
+  if (path) record.notes.emplace("read_from", path->string());
+  return md::run::write_output(c, run, std::move(record), force, wall_s);
 }
 
 Result read_result(const std::filesystem::path& path) {
