@@ -7,9 +7,10 @@ class _Bar:
     """A tqdm bar over the fraction of the ensemble done, in per cent, on stderr."""
 
     def __init__(self, realisations):
-        from tqdm.auto import tqdm
+        from tqdm import tqdm
+        self.realisations = realisations
         self.bar = tqdm(total=100.0, unit="%", desc=f"haff run ({realisations} realisations)",
-                        bar_format="{desc}: {percentage:3.0f}%|{bar}| {postfix} [{elapsed}<{remaining}]")
+                        bar_format="{desc}: {percentage:3.0f}%|{bar}| [{elapsed}<{remaining}{postfix}]")
 
     def __call__(self, p):
         self.bar.n = round(100.0 * p["fraction"], 1)
@@ -25,7 +26,7 @@ class _Bar:
     def close(self, finished):
         if finished:
             self.bar.n = 100.0
-            self.bar.refresh()
+            self.bar.set_postfix_str(f"{self.realisations}/{self.realisations} done", refresh=False)
         self.bar.close()
 
 

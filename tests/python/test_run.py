@@ -94,7 +94,7 @@ def test_a_dict_configuration_runs():
                   "equilibration": {"tau": 1.0},
                   "production": {"r": 0.9, "tau_max": 2.0},
                   "sampling": {"observables": ["time", "temperature"], "two_time": [],
-                               "tau": {"spacing": "linear", "points": 3}}})
+                               "tau": {"spacing": "linear", "start": 0.0, "points": 3}}})
     T = r.observables["temperature"]
     assert np.array_equal(T.tau, [0.0, 1.0, 2.0])
     assert np.all(T.value[1:] < T.value[0])  # free cooling at r = 0.9 cools
