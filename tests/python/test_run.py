@@ -13,14 +13,22 @@ from conftest import cli
 from h5compare import SCIENCE, differences
 
 
-def science_datasets(path):
-    out = {}
+def same_as_file(got, path):
+    """Asserts that {dataset path: array} holds every science dataset of the file, bit for bit.
+    h5py visits an object once, so of the hard links in /particles/all (position/step,
+    velocity/step and box/edges/step are one dataset) it names one; each is looked up by path."""
+    visited = []
     with h5py.File(path, "r") as f:
-        def visit(name, obj):
-            if isinstance(obj, h5py.Dataset) and name.split("/")[0] in SCIENCE:
-                out[name] = obj[()]
-        f.visititems(visit)
-    return out
+        f.visititems(lambda name, obj: visited.append(name)
+                     if isinstance(obj, h5py.Dataset) and name.split("/")[0] in SCIENCE else None)
+        assert set(visited) <= set(got), sorted(set(visited) - set(got))
+        for name, value in got.items():
+            assert name in f, f"{name} is not in the file"
+            expected = f[name][()]
+            a = np.asarray(value)
+            assert a.dtype == expected.dtype and a.shape == expected.shape, name
+            assert a.tobytes() == expected.tobytes(), name
+    assert len(got) >= 50
 
 
 @pytest.fixture(scope="module")
@@ -43,13 +51,7 @@ def test_write_gives_the_file_haff_run_writes(result, cli_file, tmp_path):
 
 
 def test_arrays_are_the_datasets_of_the_file(result, cli_file):
-    expected = science_datasets(cli_file)
-    got = result.datasets()
-    assert sorted(got) == sorted(expected)
-    for name, value in expected.items():
-        a = np.asarray(got[name])
-        assert a.dtype == value.dtype and a.shape == value.shape, name
-        assert a.tobytes() == value.tobytes(), name
+    same_as_file(result.datasets(), cli_file)
     T = result.observables["temperature"]
     assert T.value.shape == T.tau.shape == T.error.shape
     assert T.value_per_realisation.shape == (3,) + T.tau.shape
@@ -70,11 +72,7 @@ def test_threads_do_not_change_the_result(result, tmp_path):
 
 def test_read_round_trip(cli_file, tmp_path):
     back = haff.read(cli_file)
-    expected = science_datasets(cli_file)
-    got = back.datasets()
-    assert sorted(got) == sorted(expected)
-    for name, value in expected.items():
-        assert np.asarray(got[name]).tobytes() == value.tobytes(), name
+    same_as_file(back.datasets(), cli_file)
     assert back.provenance["seed"] == 7
     assert back.config["production.r"] == 0.85
     again = back.write(tmp_path / "again.h5")
