@@ -15,6 +15,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libspdlog-dev librandom123-dev
   python3-matplotlib python3-h5py python3-numpy
   python3-mdanalysis python3-gsd python3-ase
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-tqdm python3-nbconvert python3-ipykernel python3-nbformat
   clang-format
   chromium
 )
