@@ -16,6 +16,7 @@ add_library(haff_theory
   transport.cpp
   stability.cpp
   structure.cpp
+  viscoelastic.cpp
 )
 add_library(haff::theory ALIAS haff_theory)
 target_include_directories(haff_theory PUBLIC ${CMAKE_SOURCE_DIR})
