@@ -19,6 +19,7 @@ add_executable(haff
   commands/theory_stability.cpp
   commands/theory_table.cpp
   commands/theory_structure.cpp
+  commands/theory_viscoelastic.cpp
   commands/validate.cpp
 )
 add_dependencies(haff haff_git_commit)

@@ -6,7 +6,7 @@ namespace haff::app {
 
 void register_theory(CLI::App& app) {
   auto* theory = app.add_subcommand(
-      "theory", "Kinetic-theory predictions (steady, haff, ode, vacf, a2, stability, table, structure)");
+      "theory", "Kinetic-theory predictions (steady, haff, ode, vacf, a2, stability, table, structure, viscoelastic)");
   theory->require_subcommand(1);
   theory_cli::register_steady(*theory);
   theory_cli::register_haff(*theory);
@@ -16,6 +16,7 @@ void register_theory(CLI::App& app) {
   theory_cli::register_stability(*theory);
   theory_cli::register_table(*theory);
   theory_cli::register_structure(*theory);
+  theory_cli::register_viscoelastic(*theory);
 }
 
 }  // namespace haff::app

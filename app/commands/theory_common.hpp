@@ -53,5 +53,6 @@ void register_a2(CLI::App& theory);
 void register_stability(CLI::App& theory);
 void register_table(CLI::App& theory);
 void register_structure(CLI::App& theory);
+void register_viscoelastic(CLI::App& theory);
 
 }  // namespace haff::app::theory_cli

@@ -52,6 +52,16 @@ haff_theory_cli_test(table_json
   ARGS theory table --json
   ARRAYS rows=4
   NUMBERS rows.0.Ts rows.0.L_c_shear rows.3.gamma)
+haff_theory_cli_test(viscoelastic_json
+  ARGS theory viscoelastic --b 0.1 --t-min 1 --t-max 1e6 --per-decade 2 --json
+  ARRAYS t=14 T=14 a2=14 tau=14 T_leading_order=14
+  NUMBERS late_exponent asymptotic_exponent delta0 t0_leading_order T.13 a2.13)
+haff_theory_cli_test(viscoelastic_heated_json
+  ARGS theory viscoelastic --b 0.1 --A 0.001 --t 0,10,100 --json
+  ARRAYS t=3 T=3 a2=3
+  NUMBERS steady.T steady.a2 late_exponent)
+haff_theory_cli_test(viscoelastic_rejects_negative_b
+  ARGS theory viscoelastic --b -1 EXPECT_FAIL ERROR_REGEX "material constant b = -1")
 haff_theory_cli_test(rejects_restitution_above_one
   ARGS theory steady --r 1.5 --json EXPECT_FAIL ERROR_REGEX "r = 1.5 is outside \\(0, 1\\]")
 haff_theory_cli_test(rejects_close_packing
