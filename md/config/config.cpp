@@ -67,7 +67,15 @@ const char* name(Placement v) {
   return v == Placement::random ? "random" : "lattice";
 }
 const char* name(CollisionRule v) {
-  return v == CollisionRule::constant ? "constant" : "tc";
+  switch (v) {
+    case CollisionRule::constant:
+      return "constant";
+    case CollisionRule::tc:
+      return "tc";
+    case CollisionRule::viscoelastic:
+      return "viscoelastic";
+  }
+  return "?";
 }
 const char* name(ThermostatKind v) {
   switch (v) {

@@ -25,7 +25,7 @@ using md::DsmcKernel;
 using md::NoiseDistribution;
 using md::Placement;
 using md::VelocityDistribution;
-enum class CollisionRule { constant, tc };
+enum class CollisionRule { constant, tc, viscoelastic };
 enum class ThermostatKind { none, white_noise, white_noise_poisson };
 enum class GridSpacing { none, linear, log, list };
 // The solver: event-driven molecular dynamics, or DSMC of the homogeneous Boltzmann-Enskog
@@ -72,7 +72,10 @@ struct EquilibrationConfig {
 struct ProductionConfig {
   CollisionRule rule = CollisionRule::constant;
   double r = 1.0;
-  std::optional<double> t_c;  // TC model duration; set exactly when rule == tc
+  std::optional<double> t_c;  // TC model duration; required when rule == tc, optional with viscoelastic
+  // Material constant b of the viscoelastic rule (md/rules/viscoelastic.hpp); set exactly when
+  // rule == viscoelastic (r is then unused and stays 1).
+  std::optional<double> viscoelastic_b;
   // The run stops at whichever of these comes first; at least one is set.
   std::optional<double> tau_max;
   std::optional<double> t_max;
@@ -205,7 +208,7 @@ struct EnumNames<Placement> {
 };
 template <>
 struct EnumNames<CollisionRule> {
-  static constexpr std::array values{CollisionRule::constant, CollisionRule::tc};
+  static constexpr std::array values{CollisionRule::constant, CollisionRule::tc, CollisionRule::viscoelastic};
 };
 template <>
 struct EnumNames<ThermostatKind> {

@@ -410,14 +410,18 @@ Loaded load_string(std::string_view text, std::string_view source_name, const st
 
   Loaded out;
   for (const auto& [path, value] : reader.values) find_key(path)->set(out.config, value);
+  auto missing = [&](const KeySpec& spec) {
+    return spec.presence == Presence::required && !reader.given.count(spec.path) &&
+           !(spec.required_unless && spec.required_unless->holds(out.config));
+  };
   for (const auto& spec : schema())
-    if (spec.presence == Presence::required && !reader.given.count(spec.path))
+    if (missing(spec))
       errors.push_back(fmt::format("{} is required ({}{}): {}", spec.path, spec.type_text(),
                                    spec.allowed_text().empty() ? "" : " in " + spec.allowed_text(), spec.doc));
 
   std::set<std::string> bad = reader.bad;
   for (const auto& spec : schema())
-    if (spec.presence == Presence::required && !reader.given.count(spec.path)) bad.insert(spec.path);
+    if (missing(spec)) bad.insert(spec.path);
   out.warnings = ignored_keys(out.config, reader.given);
   canonicalise(out.config);
   resolve(out.config);

@@ -164,6 +164,10 @@ class Key {
     spec_.required_when = std::move(c);
     return *this;
   }
+  Key& required_unless(Condition c) {
+    spec_.required_unless = std::move(c);
+    return *this;
+  }
   operator KeySpec() const { return spec_; }  // NOLINT(google-explicit-constructor)
 
  private:
@@ -184,6 +188,20 @@ auto compose(Outer outer, Inner inner) {
 
 Condition tc_rule() {
   return {[](const RunConfig& c) { return c.production.rule == CollisionRule::tc; }, "`production.rule` = \"tc\""};
+}
+Condition viscoelastic_rule() {
+  return {[](const RunConfig& c) { return c.production.rule == CollisionRule::viscoelastic; },
+          "`production.rule` = \"viscoelastic\""};
+}
+Condition not_viscoelastic_rule() {
+  return {[](const RunConfig& c) { return c.production.rule != CollisionRule::viscoelastic; },
+          "`production.rule` is not \"viscoelastic\""};
+}
+Condition tc_or_viscoelastic_rule() {
+  return {[](const RunConfig& c) {
+            return c.production.rule == CollisionRule::tc || c.production.rule == CollisionRule::viscoelastic;
+          },
+          "`production.rule` is \"tc\" or \"viscoelastic\""};
 }
 Condition heated() {
   return {[](const RunConfig& c) { return c.thermostat.kind != ThermostatKind::none; },
@@ -340,21 +358,38 @@ std::vector<KeySpec> build_schema() {
 
   // [production]
   k.push_back(Key("production.rule", HAFF_FIELD(production.rule))
-                  .doc("Collision rule: \"constant\" restitution r, or \"tc\" (Luding and McNamara, Granular "
+                  .doc("Collision rule: \"constant\" restitution r, \"tc\" (Luding and McNamara, Granular "
                        "Matter 1, 113 (1998): a collision within t_c of either particle's previous collision is "
-                       "elastic, which prevents inelastic collapse).")
+                       "elastic, which prevents inelastic collapse), or \"viscoelastic\" (viscoelastic spheres: "
+                       "the restitution of each impact follows from its normal speed v_n, r = R(b v_n^(1/5)) with "
+                       "b = `production.viscoelastic_b`, R from the viscoelastic Hertz contact; Schwager and "
+                       "Poeschel, PRE 57, 650 (1998); docs/theory.md section 12; event-driven solver only).")
                   .why("\"constant\": the paper's rule (its Eq. 1)."));
   k.push_back(Key("production.r", HAFF_FIELD(production.r))
-                  .doc("Normal restitution coefficient; 1 is elastic.")
+                  .doc("Normal restitution coefficient; 1 is elastic. Not given with `production.rule` = "
+                       "\"viscoelastic\", whose restitution depends on the impact speed.")
                   .above(0.0)
                   .at_most(1.0)
-                  .required());
+                  .required()
+                  .required_unless(viscoelastic_rule())
+                  .used_when(not_viscoelastic_rule()));
   k.push_back(Key("production.t_c", HAFF_FIELD(production.t_c))
-                  .doc("TC-model duration: a collision of a particle that collided less than t_c ago is elastic.")
+                  .doc("TC-model duration: a collision of a particle that collided less than t_c ago is elastic. "
+                       "With `production.rule` = \"viscoelastic\" it adds the TC model to the viscoelastic rule.")
                   .above(0.0)
-                  .when_absent("required with `production.rule` = \"tc\"")
-                  .used_when(tc_rule())
+                  .when_absent("required with `production.rule` = \"tc\"; no TC model with \"viscoelastic\"")
+                  .used_when(tc_or_viscoelastic_rule())
                   .required_when(tc_rule()));
+  k.push_back(Key("production.viscoelastic_b", HAFF_FIELD(production.viscoelastic_b))
+                  .doc("Material constant b of viscoelastic spheres, in velocity^(-1/5): an impact at normal "
+                       "speed v_n has restitution R(gamma), gamma = b v_n^(1/5), from the viscoelastic Hertz "
+                       "contact (r = 1 - 1.1534 gamma + 0.7983 gamma^2 + ... for small gamma). b = A kappa^(2/5) "
+                       "with A the dissipative constant and kappa = (3/2)^(3/2) Y sqrt(R_eff)/(m_eff (1 - "
+                       "nu^2)); b = 0 is elastic. Refused with any other rule.")
+                  .at_least(0.0)
+                  .when_absent("required with `production.rule` = \"viscoelastic\"")
+                  .used_when(viscoelastic_rule())
+                  .required_when(viscoelastic_rule()));
   k.push_back(Key("production.tau_max", HAFF_FIELD(production.tau_max))
                   .doc("Stop when tau = 2 (collisions)/N reaches this value.")
                   .above(0.0)

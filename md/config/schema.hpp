@@ -50,6 +50,8 @@ struct KeySpec {
   std::optional<Condition> used_when;
   // Presence::optional keys that must nevertheless be given when this holds.
   std::optional<Condition> required_when;
+  // Presence::required keys that need not (and may not) be given when this holds.
+  std::optional<Condition> required_unless;
 
   std::function<void(RunConfig&, const Value&)> set;
   std::function<std::optional<Value>(const RunConfig&)> get;

@@ -95,7 +95,7 @@ std::string reference_markdown() {
       if (spec.section() != section) continue;
       std::string def;
       if (spec.presence == Presence::required)
-        def = "required";
+        def = spec.required_unless ? "required unless " + spec.required_unless->text : "required";
       else if (spec.presence == Presence::optional)
         def = spec.default_doc.empty() ? "not set" : spec.default_doc;
       else

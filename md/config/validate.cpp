@@ -189,6 +189,17 @@ class Checks {
   void production() {
     const auto& p = c_.production;
     required_when();
+    if (p.rule == CollisionRule::viscoelastic && given_.count("production.r") && clean({"production.r"}))
+      error(
+          "production.r does not apply with production.rule = \"viscoelastic\": the restitution of each impact "
+          "follows from its normal speed and production.viscoelastic_b; remove production.r",
+          {"production.r"});
+    if (p.rule != CollisionRule::viscoelastic && given_.count("production.viscoelastic_b") &&
+        clean({"production.viscoelastic_b"}))
+      error(fmt::format("production.viscoelastic_b applies only with production.rule = \"viscoelastic\" (the rule "
+                        "is {})",
+                        quote_toml(name(p.rule))),
+            {"production.viscoelastic_b"});
     if (c_.system.solver == Solver::dsmc && p.rule != CollisionRule::constant && clean({"production.rule"}))
       error(fmt::format("production.rule = {} is not available with system.solver = \"dsmc\": the DSMC solver "
                         "has constant restitution only (production.rule = \"constant\")",

@@ -49,6 +49,8 @@ decltype(auto) dispatch_thermostat(const config::RunConfig& c, F&& f) {
 template <int D, class F>
 decltype(auto) dispatch_rule(const config::RunConfig& c, F&& f) {
   if (c.production.rule == config::CollisionRule::tc) return dispatch_thermostat<D, TCModel>(c, f);
+  if (c.production.rule == config::CollisionRule::viscoelastic)
+    return dispatch_thermostat<D, ViscoelasticRestitution>(c, f);
   return dispatch_thermostat<D, ConstantRestitution>(c, f);
 }
 

@@ -89,7 +89,7 @@ class RealisationRun {
       equilibration_events_ = engine_->counters().events;
       // The paper's protocol: production starts from the equilibrated state with the clock at 0.
       engine_->reset_clock();
-      Ops::set_restitution(*engine_, c_.production.r);
+      Ops::start_production(*engine_, c_);
       engine_->start_thermostat();
       phase_ = Phase::production;
       make_recorders();
@@ -146,11 +146,23 @@ class RealisationRun {
       try {
         if (engine_->run(chunk).reason != StopReason::events) return;
       } catch (const InelasticCollapse& e) {
+        if (phase_ == Phase::production && c_.production.rule == config::CollisionRule::viscoelastic)
+          throw InelasticCollapse(viscoelastic_collapse_advice(e.what()));
         if (phase_ != Phase::production || c_.production.rule != config::CollisionRule::tc) throw;
         throw InelasticCollapse(tc_collapse_advice(e.what(), time_before, collisions_before));
       }
       poll();
     }
+  }
+
+  // The viscoelastic rule collapses only when the damping is strong at every accessible speed.
+  [[nodiscard]] std::string viscoelastic_collapse_advice(std::string message) const {
+    if (const auto at = message.find(" Use the TC model"); at != std::string::npos) message.erase(at);
+    return message + fmt::format(
+                         " With production.rule = \"viscoelastic\" (production.viscoelastic_b = {}): lower "
+                         "production.viscoelastic_b or add the TC model with production.t_c{}.",
+                         c_.production.viscoelastic_b.value_or(0.0),
+                         c_.production.t_c ? fmt::format(" (now {}, too small)", *c_.production.t_c) : "");
   }
 
   // Under the TC model a collapse means that t_c is too short for this density and restitution:

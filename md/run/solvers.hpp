@@ -34,6 +34,24 @@ inline ConstantRestitution make_rule(RuleTag<ConstantRestitution>, const config:
 inline TCModel make_rule(RuleTag<TCModel>, const config::RunConfig& c, double r) {
   return TCModel(r, c.production.t_c.value_or(0.0));
 }
+// The viscoelastic rule runs the equilibration elastically (b = 0) and gets its material constant
+// when production starts (start_production_rule).
+inline ViscoelasticRestitution make_rule(RuleTag<ViscoelasticRestitution>, const config::RunConfig& c, double r) {
+  ViscoelasticRestitution rule(0.0, c.production.t_c.value_or(0.0));
+  rule.set_restitution(r);
+  return rule;
+}
+
+// Switches a rule from the elastic equilibration to production.
+template <class Rule>
+void start_production_rule(Rule& rule, const config::RunConfig& c) {
+  rule.set_restitution(c.production.r);
+}
+inline void start_production_rule(ViscoelasticRestitution& rule, const config::RunConfig& c) {
+  if (!c.production.viscoelastic_b)
+    throw std::invalid_argument("production.viscoelastic_b is not set (a validated configuration has it)");
+  rule.set_material_constant(*c.production.viscoelastic_b);
+}
 
 template <class Thermostat>
 struct ThermostatTag {};
@@ -117,7 +135,7 @@ struct SolverOps<Engine<D, Rule, Thermostat>> {
     return std::make_unique<Sim>(s, make_rule(RuleTag<Rule>{}, c, 1.0),
                                  make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
-  static void set_restitution(Sim& sim, double r) { sim.rule().set_restitution(r); }
+  static void start_production(Sim& sim, const config::RunConfig& c) { start_production_rule(sim.rule(), c); }
 };
 
 // DSMC of the homogeneous Boltzmann-Enskog equation.
@@ -135,7 +153,7 @@ struct SolverOps<dsmc::Simulation<D, Kernel, Thermostat>> {
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
     return std::make_unique<Sim>(s, make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
-  static void set_restitution(Sim& sim, double r) { sim.set_restitution(r); }
+  static void start_production(Sim& sim, const config::RunConfig& c) { sim.set_restitution(c.production.r); }
 };
 
 }  // namespace haff::md::run

@@ -28,7 +28,7 @@ TEST(ConfigErrors, UnknownKeyIsNamedWithSuggestionAndAllowedKeys) {
                       "kind, A, dt, noise (test.toml:9)");
   expect_single_error({"production.rr=0.5"},
                       "unknown key \"production.rr\" (did you mean \"production.r\"?); "
-                      "[production] allows: rule, r, t_c, tau_max, t_max, collisions_max "
+                      "[production] allows: rule, r, t_c, viscoelastic_b, tau_max, t_max, collisions_max "
                       "(--set)");
   expect_single_error({"sampling.tau.stepp=3"}, "unknown key \"sampling.tau.stepp\"");
 }
