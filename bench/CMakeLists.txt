@@ -8,6 +8,7 @@ add_executable(haff-bench
   micro_memory.cpp
   micro_predict.cpp
   micro_velocity_field.cpp
+  micro_viscoelastic.cpp
 )
 target_include_directories(haff-bench PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(haff-bench PRIVATE haff::md benchmark::benchmark_main benchmark::benchmark haff::build_flags)

@@ -135,6 +135,7 @@ struct SolverOps<Engine<D, Rule, Thermostat>> {
     return std::make_unique<Sim>(s, make_rule(RuleTag<Rule>{}, c, 1.0),
                                  make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
+  static void set_restitution(Sim& sim, double r) { sim.rule().set_restitution(r); }
   static void start_production(Sim& sim, const config::RunConfig& c) { start_production_rule(sim.rule(), c); }
 };
 
@@ -153,6 +154,7 @@ struct SolverOps<dsmc::Simulation<D, Kernel, Thermostat>> {
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
     return std::make_unique<Sim>(s, make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
+  static void set_restitution(Sim& sim, double r) { sim.set_restitution(r); }
   static void start_production(Sim& sim, const config::RunConfig& c) { sim.set_restitution(c.production.r); }
 };
 

@@ -44,6 +44,7 @@ struct SolverOps<windows::Engine<D, Rule, Thermostat>> {
     return std::make_unique<Sim>(s, make_rule(RuleTag<Rule>{}, c, 1.0),
                                  make_thermostat(ThermostatTag<Thermostat>{}, c, r));
   }
+  static void set_restitution(Sim& sim, double r) { sim.rule().set_restitution(r); }
   static void start_production(Sim& sim, const config::RunConfig& c) { start_production_rule(sim.rule(), c); }
 };
 

@@ -37,7 +37,7 @@ class SolverContract : public ::testing::Test {
     auto sim = Ops::build(c, 0);
     sim->run(StopCondition::at_tau(c.equilibration.tau));
     sim->reset_clock();
-    Ops::set_restitution(*sim, c.production.r);
+    Ops::start_production(*sim, c);
     sim->start_thermostat();
     return sim;
   }
