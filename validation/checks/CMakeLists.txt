@@ -8,4 +8,5 @@ target_sources(haff_validation PRIVATE
   heated.cpp
   instability.cpp
   structure.cpp
+  viscoelastic.cpp
 )

@@ -28,5 +28,7 @@ void haff_breakdown(const CheckContext&, Params&, CheckOutput&);
 // structure.cpp
 void velocity_structure(const CheckContext&, Params&, CheckOutput&);
 void cooling_structure(const CheckContext&, Params&, CheckOutput&);
+// viscoelastic.cpp
+void viscoelastic_cooling_exponent(const CheckContext&, Params&, CheckOutput&);
 
 }  // namespace haff::validation::checks

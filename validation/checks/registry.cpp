@@ -37,6 +37,12 @@ const std::vector<CheckKind>& check_kinds() {
        "per-realisation WLS slope of ln T; -eps_tau/d (hard spheres) or -eps/(2d) (Maxwell model)",
        {"tau_from", "tau_to", "model_kind", "approximation", "model"},
        haff_rate_tau},
+      {"viscoelastic_cooling_exponent",
+       "d ln T / d ln t",
+       "per-realisation slope of ln T against ln t in a tau window; the same fit to the viscoelastic moment "
+       "equations (CVODE)",
+       {"tau_from", "tau_to"},
+       viscoelastic_cooling_exponent},
       {"haff_rate_t",
        "d T^(-1/2)/dt",
        "per-realisation WLS slope of T^(-1/2) against t; Haff's c/2",
