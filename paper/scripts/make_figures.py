@@ -34,6 +34,7 @@ import figures  # noqa: E402
 import protocol as proto  # noqa: E402
 import report  # noqa: E402
 import runs as runner  # noqa: E402
+import viscoelastic  # noqa: E402
 from theory import Theory  # noqa: E402
 
 REPO = HERE.parent.parent
@@ -176,6 +177,8 @@ def main() -> int:
     made += figures.fig_rates(numbers["rates"]["early"]["table"], meta, fig_dir, str(list(windows["early"])))
     if dsmc:
         made += figures.fig_edmd_vs_dsmc(heated, dsmc, meta, fig_dir)
+    # Beyond the paper's model: viscoelastic spheres (one small ensemble of its own).
+    made += viscoelastic.figure(haff, out_dir, fig_dir, runner.say)
     for p in made:
         if p.suffix == ".png":
             runner.say(f"  wrote {p.relative_to(fig_dir.parent) if fig_dir.parent in p.parents else p}")

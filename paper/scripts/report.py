@@ -18,6 +18,11 @@ from analysis import ratio_with_error
 REPO = Path(__file__).resolve().parent.parent.parent
 
 CAPTIONS = {
+    "fig_beyond_viscoelastic": "Beyond the paper's model: free cooling of viscoelastic spheres (restitution rising "
+                               "towards 1 as impacts soften; production.rule = \"viscoelastic\", b = 0.1, N = 2000, "
+                               "8 realisations), T(t) on log-log axes against the Brilliantov-Poeschel moment equations "
+                               "(haff theory viscoelastic), with Haff's t^-2 of constant restitution and the t^-5/3 law, "
+                               "both drawn through the theory at the last time.",
     "fig1_temperature_semilog": "Fig. 1. T(τ)/T(0) against τ, semi-log, for the four r (bands: ±1 standard error "
     "over realisations). Thin solid lines: Haff's law T0 exp(−ε_τ τ/d), the free-cooling law the paper draws; "
     "dashed: the heated temperature equation (Sonine a2 relaxing from the Maxwellian start), which the data follow.",

@@ -14,7 +14,8 @@ import tomllib
 from pathlib import Path
 
 FIGURES = ["fig1_temperature_semilog", "fig2_temperature_loglog", "fig3_cbar_tau", "fig4_cbar_tau", "fig3_cbar_t",
-           "fig4_cbar_t", "figS1_heated_vs_free_cooling", "figS2_decay_rates", "figS3_edmd_vs_dsmc"]
+           "fig4_cbar_t", "figS1_heated_vs_free_cooling", "figS2_decay_rates", "figS3_edmd_vs_dsmc",
+           "fig_beyond_viscoelastic"]
 # Four r, each heated (EDMD), free cooling (EDMD) and heated (DSMC).
 RUNS = 12
 
