@@ -1,7 +1,7 @@
 // Cost of the viscoelastic rule against constant restitution: the restitution call alone on
 // random impact speeds, and whole engine runs (3D free cooling, N = 10^4, n = 0.02) per
 // collision. Compare the two in one session with alternating repetitions, e.g.
-//   haff-bench --benchmark_filter=Restitution --benchmark_repetitions=5 \
+//   haff-bench --benchmark_filter=Restitution --benchmark_repetitions=5
 //              --benchmark_enable_random_interleaving=true
 #include <benchmark/benchmark.h>
 
