@@ -50,7 +50,7 @@ bool regular(const GridConfig& g) {
 // The default kick interval needs a steady state (0 < r < 1) and valid system parameters; when they
 // are out of range the key stays absent and validation reports the real error.
 void resolve_kick_interval(RunConfig& c) {
-  if (c.thermostat.kind == ThermostatKind::none || c.thermostat.dt) return;
+  if (c.thermostat.kind == ThermostatKind::named("none") || c.thermostat.dt) return;
   const double r = c.production.r;
   const double sigma = c.system.sigma, mass = c.system.mass, A = c.thermostat.A;
   if (!(r > 0.0 && r < 1.0) || !(sigma > 0.0) || !(mass > 0.0) || !(A > 0.0) || c.system.N < 2) return;
@@ -189,18 +189,18 @@ class Checks {
   void production() {
     const auto& p = c_.production;
     required_when();
-    if (p.rule == CollisionRule::viscoelastic && given_.count("production.r") && clean({"production.r"}))
+    if (p.rule == CollisionRule::named("viscoelastic") && given_.count("production.r") && clean({"production.r"}))
       error(
           "production.r does not apply with production.rule = \"viscoelastic\": the restitution of each impact "
           "follows from its normal speed and production.viscoelastic_b; remove production.r",
           {"production.r"});
-    if (p.rule != CollisionRule::viscoelastic && given_.count("production.viscoelastic_b") &&
+    if (p.rule != CollisionRule::named("viscoelastic") && given_.count("production.viscoelastic_b") &&
         clean({"production.viscoelastic_b"}))
       error(fmt::format("production.viscoelastic_b applies only with production.rule = \"viscoelastic\" (the rule "
                         "is {})",
                         quote_toml(name(p.rule))),
             {"production.viscoelastic_b"});
-    if (c_.system.solver == Solver::dsmc && p.rule != CollisionRule::constant && clean({"production.rule"}))
+    if (c_.system.solver == Solver::dsmc && p.rule != CollisionRule::named("constant") && clean({"production.rule"}))
       error(fmt::format("production.rule = {} is not available with system.solver = \"dsmc\": the DSMC solver "
                         "has constant restitution only (production.rule = \"constant\")",
                         quote_toml(name(p.rule))),

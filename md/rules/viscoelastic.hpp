@@ -20,6 +20,7 @@
 
 #include "md/common/permute.hpp"
 #include "md/common/state_arrays.hpp"
+#include "md/rules/rule.hpp"
 #include "theory/closed_form/viscoelastic_table.hpp"
 
 namespace haff::md {
@@ -27,6 +28,9 @@ namespace haff::md {
 struct ViscoelasticRestitution {
   static constexpr const char* name = "viscoelastic";
 
+  // Built by the run driver for the elastic equilibration (b = 0) with the configuration's t_c;
+  // production then sets b (start_production_rule, md/run/solvers.hpp).
+  explicit ViscoelasticRestitution(const RuleParameters& p) : ViscoelasticRestitution(0.0, p.t_c) {}
   // b: the material constant; tc: the TC-model duration (0: no TC model).
   explicit ViscoelasticRestitution(double b = 0.0, double tc = 0.0)
       : table_(&theory::closed_form::viscoelastic_restitution_table()), tc_(tc) {

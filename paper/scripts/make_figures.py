@@ -178,7 +178,7 @@ def main() -> int:
     if dsmc:
         made += figures.fig_edmd_vs_dsmc(heated, dsmc, meta, fig_dir)
     # Beyond the paper's model: viscoelastic spheres (one small ensemble of its own).
-    made += viscoelastic.figure(haff, out_dir, fig_dir, runner.say)
+    made += viscoelastic.figure(haff, out_dir, fig_dir, runner.say, scale_name)
     for p in made:
         if p.suffix == ".png":
             runner.say(f"  wrote {p.relative_to(fig_dir.parent) if fig_dir.parent in p.parents else p}")

@@ -17,9 +17,9 @@ from figures import plt, save
 
 B = 0.1  # material constant: r = 0.90 at the mean impact speed of T0 = 1
 
-CONFIG = f"""# Free cooling of viscoelastic spheres for `make figures` (paper/scripts/viscoelastic.py).
+CONFIG = """# Free cooling of viscoelastic spheres for `make figures` (paper/scripts/viscoelastic.py).
 [system]
-N = 2000
+N = {N}
 n = 0.02
 seed = 901
 [equilibration]
@@ -39,19 +39,24 @@ tau = []
 [output]
 snapshots = []
 [ensemble]
-realisations = 8
+realisations = {R}
 threads = 2
 """
+# N and realisations per scale: the pipeline's smoke test (SCALE=test) runs a small ensemble.
+SIZES = {"test": (500, 2)}
+DEFAULT_SIZE = (2000, 8)
 
 
-def run(haff: Path, out_dir: Path, say) -> Path:
+def run(haff: Path, out_dir: Path, say, scale_name: str) -> Path:
     """The ensemble's HDF5 file, simulated unless present with the same configuration text."""
+    N, R = SIZES.get(scale_name, DEFAULT_SIZE)
+    text = CONFIG.format(N=N, R=R, B=B)
     cfg = out_dir / "viscoelastic_cooling.toml"
     h5 = out_dir / "viscoelastic_cooling.h5"
-    if h5.exists() and cfg.exists() and cfg.read_text() == CONFIG:
+    if h5.exists() and cfg.exists() and cfg.read_text() == text:
         say("  viscoelastic_cooling: cached")
         return h5
-    cfg.write_text(CONFIG)
+    cfg.write_text(text)
     p = subprocess.run([str(haff), "run", str(cfg), "-o", str(h5), "--force", "--json"], stdout=subprocess.PIPE,
                        text=True)
     if p.returncode != 0:
@@ -59,8 +64,8 @@ def run(haff: Path, out_dir: Path, say) -> Path:
     return h5
 
 
-def figure(haff: Path, out_dir: Path, fig_dir: Path, say) -> list[Path]:
-    h5 = run(haff, out_dir, say)
+def figure(haff: Path, out_dir: Path, fig_dir: Path, say, scale_name: str) -> list[Path]:
+    h5 = run(haff, out_dir, say, scale_name)
     with h5py.File(h5, "r") as f:
         T = f["observables/temperature/value"][:]
         dT = f["observables/temperature/error"][:]
@@ -76,7 +81,7 @@ def figure(haff: Path, out_dir: Path, fig_dir: Path, say) -> list[Path]:
     (out_dir / "viscoelastic_theory.json").write_text(p.stdout)
     Tth = np.asarray(th["T"])
     fig, ax = plt.subplots(figsize=(4.2, 3.2))
-    ax.errorbar(t, T, yerr=dT, fmt="o", ms=2.5, color="tab:blue", label="EDMD, viscoelastic (b = 0.1)")
+    ax.errorbar(t, T, yerr=dT, fmt="o", ms=2.5, color="tab:blue", label=f"EDMD, viscoelastic (b = {B})")
     ax.plot(t, Tth, color="black", label="moment equations (CVODE)")
     t_ref, T_ref = t[-1], Tth[-1]
     ax.plot(t, T_ref * (t / t_ref) ** -2.0, "--", color="tab:red", label=r"Haff $t^{-2}$")

@@ -30,8 +30,8 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 // equilibrated temperature, a2 = 0 at the start of production).
 void viscoelastic_cooling_exponent(const CheckContext& ctx, Params& p, CheckOutput& out) {
   const auto& config = ctx.config;
-  if (config.production.rule != md::config::CollisionRule::viscoelastic || !config.production.viscoelastic_b ||
-      config.thermostat.kind != md::config::ThermostatKind::none)
+  if (config.production.rule != md::config::CollisionRule::named("viscoelastic") || !config.production.viscoelastic_b ||
+      config.thermostat.kind != md::config::ThermostatKind::named("none"))
     throw std::invalid_argument(
         "viscoelastic_cooling_exponent applies to free cooling with production.rule = \"viscoelastic\"");
   const Window w = window(p, "tau", 10.0, tau_end(config));

@@ -30,7 +30,7 @@ void expect_single_error(const std::string& text, const std::vector<std::string>
 
 TEST(ViscoelasticConfig, LoadsWithoutProductionR) {
   const auto loaded = test::load(viscoelastic_toml);
-  EXPECT_EQ(loaded.config.production.rule, CollisionRule::viscoelastic);
+  EXPECT_EQ(loaded.config.production.rule, CollisionRule::named("viscoelastic"));
   ASSERT_TRUE(loaded.config.production.viscoelastic_b);
   EXPECT_EQ(*loaded.config.production.viscoelastic_b, 0.2);
   EXPECT_FALSE(loaded.config.production.t_c);
