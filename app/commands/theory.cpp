@@ -6,7 +6,8 @@ namespace haff::app {
 
 void register_theory(CLI::App& app) {
   auto* theory = app.add_subcommand(
-      "theory", "Kinetic-theory predictions (steady, haff, ode, vacf, a2, stability, table, structure, rough)");
+      "theory",
+      "Kinetic-theory predictions (steady, haff, ode, vacf, a2, stability, table, structure, rough, viscoelastic)");
   theory->require_subcommand(1);
   theory_cli::register_steady(*theory);
   theory_cli::register_haff(*theory);
@@ -17,6 +18,7 @@ void register_theory(CLI::App& app) {
   theory_cli::register_table(*theory);
   theory_cli::register_structure(*theory);
   theory_cli::register_rough(*theory);
+  theory_cli::register_viscoelastic(*theory);
 }
 
 }  // namespace haff::app

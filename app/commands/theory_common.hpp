@@ -39,5 +39,6 @@ void register_stability(CLI::App& theory);
 void register_table(CLI::App& theory);
 void register_structure(CLI::App& theory);
 void register_rough(CLI::App& theory);
+void register_viscoelastic(CLI::App& theory);
 
 }  // namespace haff::app::theory_cli

@@ -78,8 +78,11 @@ struct EquilibrationConfig {
 struct ProductionConfig {
   CollisionRule rule = CollisionRule::named("constant");
   double r = 1.0;
-  std::optional<double> t_c;   // TC model duration; set exactly when rule == tc
+  std::optional<double> t_c;   // TC model duration; required when rule == tc, optional with viscoelastic
   std::optional<double> beta;  // tangential restitution of rough spheres; set exactly when rule == rough
+  // Material constant b of the viscoelastic rule (md/rules/viscoelastic.hpp); set exactly when
+  // rule == viscoelastic (r is then unused and stays 1).
+  std::optional<double> viscoelastic_b;
   // The run stops at whichever of these comes first; at least one is set.
   std::optional<double> tau_max;
   std::optional<double> t_max;

@@ -24,10 +24,11 @@ namespace haff::md {
 // md/run/solvers.hpp (rule_parameters). A rule reads the members it needs and ignores the others;
 // a rule with a new parameter adds it here.
 struct RuleParameters {
-  double r = 1.0;          // normal restitution (r = 1 for the elastic equilibration)
-  double t_c = 0.0;        // TC model: the duration after a collision during which collisions are elastic
-  double beta = -1.0;      // rough spheres: tangential restitution (-1: smooth)
-  double inertia_q = 0.4;  // rough spheres: moment of inertia I = q m sigma^2 / 4
+  double r = 1.0;               // normal restitution (r = 1 for the elastic equilibration)
+  double t_c = 0.0;             // TC model: the duration after a collision during which collisions are elastic
+  double beta = -1.0;           // rough spheres: tangential restitution (-1: smooth)
+  double inertia_q = 0.4;       // rough spheres: moment of inertia I = q m sigma^2 / 4
+  double viscoelastic_b = 0.0;  // viscoelastic spheres: the material constant (0: elastic)
 };
 
 // The one check of a normal restitution coefficient: 0 < r <= 1.

@@ -10,6 +10,7 @@
 #include "md/rules/rough_spheres.hpp"
 #include "md/rules/rule.hpp"
 #include "md/rules/tc_model.hpp"
+#include "md/rules/viscoelastic.hpp"
 
 namespace haff::md {
 
@@ -18,7 +19,8 @@ namespace haff::md {
 #define HAFF_MD_RULES(X, D, ...)         \
   X(ConstantRestitution, D, __VA_ARGS__) \
   X(TCModel, D, __VA_ARGS__)             \
-  X(RoughSpheres<D>, D, __VA_ARGS__)
+  X(RoughSpheres<D>, D, __VA_ARGS__)     \
+  X(ViscoelasticRestitution, D, __VA_ARGS__)
 
 #define HAFF_MD_LIST_ITEM(R, D, ...) , R
 template <int D>

@@ -31,6 +31,7 @@ inline RuleParameters rule_parameters(const config::RunConfig& c, bool productio
   p.t_c = c.production.t_c.value_or(0.0);
   p.beta = production ? c.production.beta.value_or(-1.0) : -1.0;
   p.inertia_q = c.system.inertia_q.value_or(p.inertia_q);
+  p.viscoelastic_b = production ? c.production.viscoelastic_b.value_or(0.0) : 0.0;
   return p;
 }
 

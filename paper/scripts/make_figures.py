@@ -39,6 +39,7 @@ import protocol as proto  # noqa: E402
 import report  # noqa: E402
 import runs as runner  # noqa: E402
 import snapshot  # noqa: E402
+import viscoelastic  # noqa: E402
 from theory import Theory  # noqa: E402
 
 REPO = HERE.parent.parent
@@ -201,6 +202,8 @@ def main() -> int:
             made += snapshot.draw(picture_paths[kind], fig_dir / stem,
                                   title=f"{what}: N = {c['system']['N']:,}, n = {c['system']['n']:g}, "
                                         f"r = {c['production']['r']:g}, tau = {c['production']['tau_max']:g}")
+    # Beyond the paper's model: viscoelastic spheres (one small ensemble of its own).
+    made += viscoelastic.figure(haff, out_dir, fig_dir, runner.say, scale_name)
     for p in made:
         if p.suffix == ".png":
             runner.say(f"  wrote {p.relative_to(fig_dir.parent) if fig_dir.parent in p.parents else p}")

@@ -2,6 +2,7 @@ haff_add_gtest(haff-test-theory
   SOURCES test_statics.cpp test_sonine.cpp test_haff_law.cpp test_temperature_ode.cpp test_steady_state.cpp
           test_vacf.cpp test_transport.cpp test_stability.cpp test_second_sonine.cpp test_structure.cpp
           test_rough_spheres.cpp
+          test_viscoelastic_restitution.cpp test_viscoelastic.cpp
   LIBS haff::theory GSL::gsl Eigen3::Eigen)
 
 # `haff theory` end to end: the JSON keys other tools rely on, array lengths and errors.
@@ -58,6 +59,16 @@ haff_theory_cli_test(rough_json
   ARRAYS tau=6 t=6 T_tr=6 T_rot=6)
 haff_theory_cli_test(rough_rejects_beta
   ARGS theory rough --r 0.8 --beta 1.5 EXPECT_FAIL ERROR_REGEX "beta = 1.5 is outside \\[-1, 1\\]")
+haff_theory_cli_test(viscoelastic_json
+  ARGS theory viscoelastic --b 0.1 --t-min 1 --t-max 1e6 --per-decade 2 --json
+  ARRAYS t=14 T=14 a2=14 tau=14 T_leading_order=14
+  NUMBERS late_exponent asymptotic_exponent delta0 t0_leading_order T.13 a2.13)
+haff_theory_cli_test(viscoelastic_heated_json
+  ARGS theory viscoelastic --b 0.1 --A 0.001 --t 0,10,100 --json
+  ARRAYS t=3 T=3 a2=3
+  NUMBERS steady.T steady.a2 late_exponent)
+haff_theory_cli_test(viscoelastic_rejects_negative_b
+  ARGS theory viscoelastic --b -1 EXPECT_FAIL ERROR_REGEX "material constant b = -1")
 haff_theory_cli_test(rejects_restitution_above_one
   ARGS theory steady --r 1.5 --json EXPECT_FAIL ERROR_REGEX "r = 1.5 is outside \\(0, 1\\]")
 haff_theory_cli_test(rejects_close_packing

@@ -19,20 +19,32 @@
 
 namespace haff::md::contracts {
 
-// Keys a rule needs beyond production.r; a rule with required keys adds them here.
+// Keys a rule needs; a rule with required keys adds them here. The viscoelastic rule has no
+// constant r: b = 0.3 gives r = 0.72 at the thermal impact speed.
 inline std::string rule_keys(const std::string& rule) {
-  if (rule == "tc") return "t_c = 0.001\n";
-  if (rule == "rough") return "beta = 0.4\n";
-  return "";
+  if (rule == "viscoelastic")
+    return "viscoelastic_b = 0.3
+           ";
+           std::string keys =
+               "r = 0.85
+               ";
+           if (rule == "tc") keys +=
+           "t_c = 0.001
+           ";
+           if (rule == "rough") keys +=
+           "beta = 0.4
+           ";
+           return keys;
 }
 
 inline std::string case_toml(int d, const std::string& solver, const std::string& scheme, const std::string& rule,
                              const std::string& thermostat) {
   std::string t = "[system]\nd = " + std::to_string(d) + "\nN = 400\nn = " + (d == 3 ? "0.05" : "0.1") +
                   "\nseed = 5\nsolver = \"" + solver + "\"\n[equilibration]\ntau = 2.0\n";
-  t += "[production]\nr = 0.85\ntau_max = 6.0\nrule = \"" + rule + "\"\n" + rule_keys(rule);
+  t += "[production]\ntau_max = 6.0\nrule = \"" + rule + "\"\n" + rule_keys(rule);
   t += "[thermostat]\nkind = \"" + thermostat + "\"\n";
   if (thermostat != "none") t += "A = 0.01\n";
+  if (thermostat != "none" && rule == "viscoelastic") t += "dt = 0.05\n";  // its default needs a constant r
   if (solver == "dsmc") t += "[dsmc]\nkernel = \"hard-sphere\"\n";
   if (solver == "edmd") t += "[engine]\nscheme = \"" + scheme + "\"\n";
   t += "[sampling]\ntau_w = []\n[ensemble]\nrealisations = 2\n";
