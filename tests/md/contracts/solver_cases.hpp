@@ -22,19 +22,11 @@ namespace haff::md::contracts {
 // Keys a rule needs; a rule with required keys adds them here. The viscoelastic rule has no
 // constant r: b = 0.3 gives r = 0.72 at the thermal impact speed.
 inline std::string rule_keys(const std::string& rule) {
-  if (rule == "viscoelastic")
-    return "viscoelastic_b = 0.3
-           ";
-           std::string keys =
-               "r = 0.85
-               ";
-           if (rule == "tc") keys +=
-           "t_c = 0.001
-           ";
-           if (rule == "rough") keys +=
-           "beta = 0.4
-           ";
-           return keys;
+  if (rule == "viscoelastic") return "viscoelastic_b = 0.3\n";
+  std::string keys = "r = 0.85\n";
+  if (rule == "tc") keys += "t_c = 0.001\n";
+  if (rule == "rough") keys += "beta = 0.4\n";
+  return keys;
 }
 
 inline std::string case_toml(int d, const std::string& solver, const std::string& scheme, const std::string& rule,
