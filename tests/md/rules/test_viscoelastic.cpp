@@ -64,7 +64,8 @@ TEST(ViscoelasticRule, TCModelMakesRepeatedCollisionsElastic) {
   EXPECT_EQ(no_tc.restitution(0, 1, 1.0, -1.0), r);
 }
 
-TEST(ViscoelasticRule, RefusesBadParametersNamingTheKey) {
+// The rule words its preconditions by the quantity (the configuration names the keys first).
+TEST(ViscoelasticRule, RefusesBadParametersNamingTheQuantity) {
   auto message = [](auto&& f) {
     try {
       f();
@@ -73,12 +74,11 @@ TEST(ViscoelasticRule, RefusesBadParametersNamingTheKey) {
     }
     return std::string();
   };
-  EXPECT_NE(message([] { ViscoelasticRestitution(-0.1); }).find("production.viscoelastic_b"), std::string::npos);
-  EXPECT_NE(message([] { ViscoelasticRestitution(std::nan("")); }).find("production.viscoelastic_b"),
-            std::string::npos);
-  EXPECT_NE(message([] { ViscoelasticRestitution(0.1, -1.0); }).find("production.t_c"), std::string::npos);
+  EXPECT_NE(message([] { ViscoelasticRestitution(-0.1); }).find("material constant b"), std::string::npos);
+  EXPECT_NE(message([] { ViscoelasticRestitution(std::nan("")); }).find("material constant b"), std::string::npos);
+  EXPECT_NE(message([] { ViscoelasticRestitution(0.1, -1.0); }).find("TC duration t_c"), std::string::npos);
   ViscoelasticRestitution rule(0.2);
-  EXPECT_NE(message([&] { rule.set_restitution(0.8); }).find("production.r"), std::string::npos);
+  EXPECT_NE(message([&] { rule.set_restitution(0.8); }).find("no constant restitution r"), std::string::npos);
   rule.set_restitution(1.0);  // the elastic equilibration
   EXPECT_EQ(rule.material_constant(), 0.0);
   EXPECT_EQ(rule.restitution_at_speed(2.0), 1.0);
