@@ -17,34 +17,13 @@ warnings.simplefilter("ignore", DeprecationWarning)
 import ase.io  # noqa: E402
 import gsd.hoomd  # noqa: E402
 import MDAnalysis  # noqa: E402
+from snapshot_run import write_config  # noqa: E402
 
 haff, work = sys.argv[1:3]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 config = os.path.join(work, "gas.toml")
-with open(config, "w") as f:
-    f.write("""
-[system]
-N = 200
-n = 0.05
-seed = 11
-[equilibration]
-tau = 5.0
-[production]
-r = 0.8
-tau_max = 4.0
-[sampling]
-observables = ["time", "temperature"]
-tau_w = []
-[sampling.tau]
-spacing = "linear"
-start = 0.0
-points = 5
-[ensemble]
-realisations = 1
-[output]
-snapshots = [0.0, 2.0, 4.0]
-""")
+write_config(config, N=200, seed=11, tau_max=4, snapshots=[0, 2, 4])
 failures = []
 
 

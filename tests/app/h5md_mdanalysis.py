@@ -18,35 +18,13 @@ import numpy as np
 
 warnings.simplefilter("ignore", DeprecationWarning)  # MDAnalysis 2.4 imports xdrlib
 from MDAnalysis.coordinates.H5MD import H5MDReader  # noqa: E402
+from snapshot_run import write_config  # noqa: E402
 
 haff, work = sys.argv[1:3]
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 config = os.path.join(work, "gas.toml")
-with open(config, "w") as f:
-    f.write("""
-[system]
-d = 3
-N = 300
-n = 0.05
-seed = 7
-[equilibration]
-tau = 5.0
-[production]
-r = 0.8
-tau_max = 6.0
-[sampling]
-observables = ["time", "temperature"]
-tau_w = []
-[sampling.tau]
-spacing = "linear"
-start = 0.0
-points = 7
-[ensemble]
-realisations = 2
-[output]
-snapshots = [0.0, 2.0, 4.0, 6.0]
-""")
+write_config(config, N=300, seed=7, tau_max=6, snapshots=[0, 2, 4, 6], realisations=2)
 failures = []
 
 
