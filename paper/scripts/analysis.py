@@ -279,12 +279,17 @@ def edmd_over_dsmc(edmd: Result, dsmc: Result, lags: list[float]) -> list[dict]:
 
 # --- the velocity field ---------------------------------------------------------------------------
 
+def plateau_per_realisation(series: Series, tau_from: float, column: int) -> np.ndarray:
+    """Each realisation's time average over tau >= tau_from of its [shells or bins] profile: [R, K]."""
+    m = series.tau >= tau_from - 1e-9
+    return np.nanmean(series.per_realisation[:, m][..., column], axis=1)
+
+
 def plateau_profile(series: Series, tau_from: float, column: int) -> tuple[np.ndarray, np.ndarray, int]:
     """Time average over tau >= tau_from of each realisation's [shells or bins] profile in `column`,
     then the mean over realisations, its standard error and the number of realisations. Successive
     samples of one realisation are correlated; the spread of the per-realisation averages is not."""
-    m = series.tau >= tau_from - 1e-9
-    per = np.nanmean(series.per_realisation[:, m][..., column], axis=1)  # [R, K]
+    per = plateau_per_realisation(series, tau_from, column)
     R = per.shape[0]
     err = per.std(axis=0, ddof=1) / math.sqrt(R) if R > 1 else np.full(per.shape[1], math.nan)
     return per.mean(axis=0), err, R
@@ -294,6 +299,23 @@ def one_sided_p(z, dof):
     """One-sided p-value of a Student-t statistic z (the chance of z or more when the mean is 0)."""
     from scipy.stats import t as student_t
     return float(student_t.sf(z, dof))
+
+
+def transverse_length(k: np.ndarray, per_realisation: np.ndarray, shells: int = 3) -> tuple[float, float]:
+    """The transverse correlation length measured from the smallest shells: fluctuating hydrodynamics
+    gives m S_perp/T - 1 = 1/(k xi)^2 there (docs/theory.md section 11), so each realisation's plateau
+    profile y[K] is fitted by y = a / k^2 through the origin (least squares over the `shells`
+    smallest shells) and xi = a^(-1/2) of the mean a, with the error of a from the spread over
+    realisations carried through (xi err = xi a_err / (2 a)). NaN when a is not positive (no
+    excess: no length) or there is one realisation."""
+    x = 1.0 / np.asarray(k[:shells], dtype=float) ** 2
+    a = per_realisation[:, :shells] @ x / (x @ x)
+    R = len(a)
+    mean = float(np.mean(a))
+    if R < 2 or not mean > 0:
+        return math.nan, math.nan
+    xi = mean ** -0.5
+    return float(xi), float(xi * (np.std(a, ddof=1) / math.sqrt(R)) / (2 * mean))
 
 
 def field_numbers(res: Result, tau_from: float) -> dict | None:
@@ -314,6 +336,8 @@ def field_numbers(res: Result, tau_from: float) -> dict | None:
            "S_par_T": [float(v) for v in par], "S_par_T_err": [float(v) for v in par_err],
            "excess": float(x), "excess_err": float(perp_err[0]),
            "excess_z": float(x / perp_err[0]) if perp_err[0] > 0 else math.nan}
+    excess = plateau_per_realisation(s, tau_from, S_PERP_T) - 1
+    out["xi_perp_measured"], out["xi_perp_measured_err"] = transverse_length(f.k, excess)
     out["excess_p"] = one_sided_p(out["excess_z"], R - 1) if R > 1 and math.isfinite(out["excess_z"]) else math.nan
     rows = []
     for w in res.cbar.waiting_time:

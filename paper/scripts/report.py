@@ -560,9 +560,12 @@ def write_html(ctx: dict, path: Path) -> None:
                          fmt(f["theory_S_perp_T"]), f"{f['excess_z']:+.1f}" if math.isfinite(f["excess_z"]) else "—",
                          pm(f["S_par_T"][0], f["S_par_T_err"][0]), fmt(f["theory_S_par_T"]),
                          ", ".join(f"{x['tau_w']:g}: {pm(x['S_perp_T'], x['err'], 3)}" for x in f["by_tau_w"]),
-                         f"{pm(g['value'], g['err'], 3)} (p = {g['p']:.2g})" if g else "—", fmt(f["xi_perp"], 3)))
+                         f"{pm(g['value'], g['err'], 3)} (p = {g['p']:.2g})" if g else "—",
+                         pm(f["xi_perp_measured"], f["xi_perp_measured_err"], 3)
+                         if math.isfinite(f.get("xi_perp_measured", math.nan)) else "—", fmt(f["xi_perp"], 3)))
         parts.append(table(["r", "k_min", "m S_⊥/T plateau (haff)", "theory", "z (vs 1)", "m S_∥/T plateau (haff)",
-                            "theory", "m S_⊥/T at τ_w", "growth first → last τ_w", "ξ_⊥ theory"], rows))
+                            "theory", "m S_⊥/T at τ_w", "growth first → last τ_w", "ξ_⊥ (haff, 3 smallest shells)",
+                            "ξ_⊥ theory"], rows))
 
     parts.append("<h2>Figures</h2>")
     parts += [image(Path(p)) for p in ctx["figures"]]

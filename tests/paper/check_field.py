@@ -54,6 +54,19 @@ g = f["growth"]
 check(math.isclose(g["value"], growth.mean()) and math.isclose(g["err"], growth.std(ddof=1) / math.sqrt(R)),
       f"paired growth: {g}")
 check(math.isclose(g["p"], analysis.one_sided_p(g["z"], R - 1)), "growth p is Student's t with R - 1 dof")
+# The measured transverse length: realisation k's plateau excess on shells k = 0.1, 0.2 is 0.3 + 0.1 k
+# and 0: the fit y = a/k^2 through the origin gives a_k = (0.3 + 0.1 k) x0/(x0^2 + x1^2), x = 1/k^2.
+x = 1 / np.array([0.1, 0.2]) ** 2
+a = (0.3 + 0.1 * np.arange(R)) * x[0] / (x @ x)
+xi = a.mean() ** -0.5
+check(math.isclose(f["xi_perp_measured"], xi) and
+      math.isclose(f["xi_perp_measured_err"], xi * a.std(ddof=1) / math.sqrt(R) / (2 * a.mean())),
+      f"measured transverse length: {f['xi_perp_measured']} +- {f['xi_perp_measured_err']}, expected {xi}")
+# An exact 1/(k xi)^2 profile gives xi back; no excess gives no length.
+exact = np.tile(1 / (np.array([0.05, 0.07, 0.09, 0.2]) * 12.0) ** 2, (3, 1)) * np.array([[0.9], [1.0], [1.1]])
+check(math.isclose(analysis.transverse_length(np.array([0.05, 0.07, 0.09, 0.2]), exact)[0], 12.0),
+      "transverse_length recovers xi from 1/(k xi)^2")
+check(math.isnan(analysis.transverse_length(np.array([0.1, 0.2]), np.zeros((3, 2)))[0]), "no excess, no length")
 # Student's t with 3 dof: the one-sided 0.05 point is 2.3534.
 check(math.isclose(analysis.one_sided_p(2.3534, 3), 0.05, rel_tol=1e-3), "one_sided_p, 3 dof")
 
