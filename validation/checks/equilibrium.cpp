@@ -27,8 +27,14 @@ theory::SonineApproximation approximation_param(Params& p) {
 // Elastic runs conserve energy: max |T(tau)/T(0) - 1| over every sample and realisation.
 void energy_conservation(const CheckContext& ctx, Params&, CheckOutput& out) {
   const Curves T = one_time(ctx.results, series::temperature);
-  if (ctx.config.production.r != 1.0 || ctx.config.thermostat.kind != md::config::ThermostatKind::named("none"))
-    throw std::invalid_argument("energy_conservation applies to elastic runs without a thermostat");
+  // Viscoelastic spheres are elastic only at b = 0 (production.r keeps its default 1 with that rule).
+  const auto& pr = ctx.config.production;
+  const bool viscoelastic = pr.rule == md::config::CollisionRule::named("viscoelastic");
+  if (pr.r != 1.0 || (viscoelastic && pr.viscoelastic_b.value_or(0.0) != 0.0) ||
+      ctx.config.thermostat.kind != md::config::ThermostatKind::named("none"))
+    throw std::invalid_argument(
+        "energy_conservation applies to elastic runs without a thermostat (viscoelastic spheres: "
+        "production.viscoelastic_b = 0)");
   double worst = 0.0;
   for (const auto& row : T.value) {
     const double T0 = row.front();

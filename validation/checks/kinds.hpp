@@ -30,6 +30,8 @@ void velocity_structure(const CheckContext&, Params&, CheckOutput&);
 void cooling_structure(const CheckContext&, Params&, CheckOutput&);
 // viscoelastic.cpp
 void viscoelastic_cooling_exponent(const CheckContext&, Params&, CheckOutput&);
+void viscoelastic_steady_temperature(const CheckContext&, Params&, CheckOutput&);
+void viscoelastic_a2(const CheckContext&, Params&, CheckOutput&);
 // rough.cpp
 void rough_temperature_ratio(const CheckContext&, Params&, CheckOutput&);
 void rough_cooling_rate(const CheckContext&, Params&, CheckOutput&);

@@ -43,6 +43,18 @@ const std::vector<CheckKind>& check_kinds() {
        "equations (CVODE)",
        {"tau_from", "tau_to"},
        viscoelastic_cooling_exponent},
+      {"viscoelastic_steady_temperature",
+       "Ts",
+       "time average of T in the white-noise steady state of viscoelastic spheres; the fixed point of the moment "
+       "equations",
+       {"tau_from", "tau_to", "model"},
+       viscoelastic_steady_temperature},
+      {"viscoelastic_a2",
+       "a2",
+       "time average of a2 over a tau window; the moment equations' steady a2 (white noise) or mean a2(t) (free "
+       "cooling), plus the finite-N bias",
+       {"tau_from", "tau_to"},
+       viscoelastic_a2},
       {"rough_temperature_ratio",
        "T_rot / T_tr",
        "per-realisation mean of T_rot/T_tr over a tau window; the cooling state's ratio, the white-noise ratio q (1 + "
