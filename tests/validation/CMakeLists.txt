@@ -1,5 +1,6 @@
 haff_add_gtest(haff-test-validation
   SOURCES test_check.cpp test_tolerance.cpp test_estimators.cpp test_scenarios.cpp test_solver_comparison.cpp
+          test_viscoelastic_checks.cpp
   LIBS haff::validation)
 # Calibration of the estimators and the whole pipeline on synthetic ensembles (fixed seeds).
 haff_add_gtest(haff-test-validation-statistical
