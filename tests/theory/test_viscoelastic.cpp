@@ -184,6 +184,30 @@ TEST(ViscoelasticTheory, HeatedSteadyState) {
   EXPECT_LT(viscoelastic_steady_state(paper_gas(0.2, 1e-3 / 12.0)).T, s.T);
 }
 
+// For small b the steady state under white noise is the leading-order balance H = B Ts^(8/5) of
+// dT/dt = -B T^(8/5) + H (B from the leading-order time scale, t0 = 5/(3 B T0^(3/5))), in 2-D and
+// 3-D; a2 vanishes with delta. The deviations are of order delta (the next term of the restitution
+// series; measured 0.95 delta for Ts and up to 0.8 delta for a2 at delta = 1e-3 and 1e-4), bounded
+// by 2 delta, and they shrink with b.
+TEST(ViscoelasticTheory, WeakDampingSteadyStateIsTheLeadingOrderBalance) {
+  for (int d : {2, 3}) {
+    SCOPED_TRACE(d);
+    double previous_error = 1.0;
+    for (double b : {1e-3, 1e-4}) {
+      auto model = paper_gas(b, 1e-4);
+      model.gas.d = d;
+      const double B = 5.0 / (3.0 * viscoelastic_leading_time_scale(model, 1.0));
+      const double lead = std::pow(model.heating / B, 5.0 / 8.0);
+      const auto s = viscoelastic_steady_state(model);
+      const double error = std::abs(s.T / lead - 1.0);
+      EXPECT_LT(error, 2.0 * s.delta) << b;
+      EXPECT_LT(error, previous_error) << b;
+      EXPECT_LT(std::abs(s.a2), 2.0 * s.delta) << b;
+      previous_error = error;
+    }
+  }
+}
+
 TEST(ViscoelasticTheory, RejectsBadInput) {
   EXPECT_THROW(integrate_viscoelastic(paper_gas(-1.0), 1.0, 0.0, std::vector<double>{0.0, 1.0}), std::invalid_argument);
   EXPECT_THROW(integrate_viscoelastic(paper_gas(0.1), -1.0, 0.0, std::vector<double>{0.0, 1.0}), std::invalid_argument);
