@@ -9,6 +9,7 @@ Environment (all optional; `make figures VAR=value` passes them through):
   out/figures/<scale>-R<k>-tau<x>-r<a>/, never mixing with the full scale's results.
   FREE=0|1       skip (0) or run (1) the free-cooling companions (default: paper/protocol.toml)
   DSMC=0|1       skip (0) or run (1) the DSMC companions (default: paper/protocol.toml)
+  E6=0|1         skip (0) or run (1, the default) the heated viscoelastic companion of r = 0.9 (remark E6)
   THREADS=k      realisations run at once (default: the scale's, 2)
   FORCE=1        re-run a run whose cached output or checkpoint has another configuration
   PAPER_OUT      cache root instead of out/paper;  PAPER_FIGURES  figure directory instead of out/figures
@@ -103,6 +104,10 @@ def main() -> int:
     if dsmc_env not in ("", "0", "1"):
         raise SystemExit(f"make figures: DSMC={dsmc_env!r}: give 0 or 1")
     with_dsmc = None if dsmc_env == "" else dsmc_env == "1"
+    e6_env = os.environ.get("E6", "").strip()
+    if e6_env not in ("", "0", "1"):
+        raise SystemExit(f"make figures: E6={e6_env!r}: give 0 or 1")
+    with_e6 = e6_env != "0"
     force = os.environ.get("FORCE", "") == "1"
     scale = proto.scale_of(protocol, scale_name, realisations=R, threads=threads, tau_max=tau_max)
     launcher = runner.launcher_from_env(os.environ, haff)
@@ -215,7 +220,9 @@ def main() -> int:
     made += viscoelastic.figure(haff, out_dir, fig_dir, runner.say, scale_name)
     # Beyond the paper's model, remark E6: the heated viscoelastic gas beside the constant-r one.
     e6_numbers = None
-    e6 = viscoelastic_aging.run_pair(plan, heated, haff, out_dir, force, log, launcher)
+    e6 = viscoelastic_aging.run_pair(plan, heated, haff, out_dir, force, log, launcher) if with_e6 else None
+    if not with_e6:
+        runner.say("viscoelastic aging (E6): skipped (E6=0)")
     if e6:
         jf = out_dir / "heated_viscoelastic.run.json"
         e6_numbers = viscoelastic_aging.numbers(e6[0], e6[1], windows["early"], e6[2],
