@@ -43,10 +43,7 @@ void steady_temperature(const CheckContext& ctx, Params& p, CheckOutput& out) {
       }(),
       predict, approx, theory::VacfSonineClosure::standard);
   for (const auto& t : terms)
-    if (t == "finite_n")
-      c.model.push_back(ModelTerm{2.0 * ss.Ts / (in.gas.d * static_cast<double>(in.N)),
-                                  "finite N: T fluctuates by O(N^-1/2) and the tau-clock average weights it by omega ~ "
-                                  "sqrt(T), a bias of about Var(T)/(2T) = T/(dN); twice that bound"});
+    if (t == "finite_n") c.model.push_back(finite_n_temperature_term(ss.Ts, in.gas.d, in.N));
   Figure f;
   f.title = fmt::format("{}: T(tau)", ctx.variant.name);
   f.xlabel = "tau (collisions per particle)";

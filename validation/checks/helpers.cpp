@@ -237,6 +237,12 @@ std::vector<std::string> requested_terms(Params& p, const std::set<std::string>&
   return names;
 }
 
+ModelTerm finite_n_temperature_term(double Ts, int d, long long N) {
+  return ModelTerm{2.0 * Ts / (d * static_cast<double>(N)),
+                   "finite N: T fluctuates by O(N^-1/2) and the tau-clock average weights it by omega ~ sqrt(T), a "
+                   "bias of about Var(T)/(2T) = T/(dN); twice that bound"};
+}
+
 void fill(Check& c, const Estimate& e) {
   c.measured = e.value;
   c.stderr_ = e.stderr_;

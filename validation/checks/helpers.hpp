@@ -91,6 +91,11 @@ std::vector<std::string> requested_terms(Params& p, const std::set<std::string>&
 
 void fill(Check& c, const Estimate& e);
 
+// The computed term "finite_n" of a steady temperature Ts of N particles in d dimensions: T
+// fluctuates by O(N^-1/2) and the tau-clock average weights it by omega ~ sqrt(T), a bias of about
+// Var(T)/(2T) = T/(dN); the term is twice that bound.
+ModelTerm finite_n_temperature_term(double Ts, int d, long long N);
+
 // The check of an estimate against a prediction with Sonine-term variants, as the rate and
 // frequency kinds report it: named after the context, the estimate filled in (its method appended
 // to `estimator`), the prediction at (approximation, standard closure) and the requested computed

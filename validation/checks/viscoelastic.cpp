@@ -159,10 +159,7 @@ void viscoelastic_steady_temperature(const CheckContext& ctx, Params& p, CheckOu
       "cooling at delta = b (2Ts/m)^(1/10) = {:.4g}, a2 = {:.4g}",
       model.b, model.heating, ss.delta, ss.a2);
   for (const auto& t : terms)
-    if (t == "finite_n")
-      c.model.push_back(ModelTerm{2.0 * ss.T / (in.gas.d * static_cast<double>(in.N)),
-                                  "finite N: T fluctuates by O(N^-1/2) and the tau-clock average weights it by omega ~ "
-                                  "sqrt(T), a bias of about Var(T)/(2T) = T/(dN); twice that bound"});
+    if (t == "finite_n") c.model.push_back(finite_n_temperature_term(ss.T, in.gas.d, in.N));
   Figure f;
   f.title = fmt::format("{}: T(tau) of heated viscoelastic spheres", ctx.variant.name);
   f.xlabel = "tau (collisions per particle)";
