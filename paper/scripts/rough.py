@@ -14,6 +14,7 @@ import h5py
 import numpy as np
 
 from figures import plt, save
+import runs
 
 R = 0.9        # normal restitution
 Q = 0.4        # solid spheres, I = q m sigma^2 / 4
@@ -60,17 +61,7 @@ def run(haff: Path, out_dir: Path, say, scale_name: str, solver: str, beta: floa
     N, reps = SIZES.get(scale_name, DEFAULT_SIZE)[solver]
     seed = 911 + BETAS.index(beta) + (10 if solver == "dsmc" else 0)
     text = CONFIG.format(solver=solver, N=N, R=reps, seed=seed, q=Q, r=R, beta=beta, tau_max=TAU_MAX)
-    stem = f"rough_cooling_{solver}_beta{beta:+.2f}"
-    cfg, h5 = out_dir / f"{stem}.toml", out_dir / f"{stem}.h5"
-    if h5.exists() and cfg.exists() and cfg.read_text() == text:
-        say(f"  {stem}: cached")
-        return h5
-    cfg.write_text(text)
-    p = subprocess.run([str(haff), "run", str(cfg), "-o", str(h5), "--force", "--json"], stdout=subprocess.PIPE,
-                       text=True)
-    if p.returncode != 0:
-        raise SystemExit(f"make figures: haff run failed for {cfg} (exit status {p.returncode})")
-    return h5
+    return runs.run_text(haff, out_dir, f"rough_cooling_{solver}_beta{beta:+.2f}", text, say)
 
 
 def read(h5: Path) -> dict:

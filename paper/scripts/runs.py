@@ -112,6 +112,22 @@ def ranks_of(launcher: list[str]) -> int:
     return 1
 
 
+def run_text(haff: Path, out_dir: Path, stem: str, text: str, say) -> Path:
+    """out_dir/<stem>.h5 from the configuration `text`, simulated unless it is present and was made from
+    the same text (out_dir/<stem>.toml): the small ensembles of the figures beyond the paper's model,
+    which need no checkpoints or ranks."""
+    cfg, h5 = out_dir / f"{stem}.toml", out_dir / f"{stem}.h5"
+    if h5.exists() and cfg.exists() and cfg.read_text() == text:
+        say(f"  {stem}: cached")
+        return h5
+    cfg.write_text(text)
+    p = subprocess.run([str(haff), "run", str(cfg), "-o", str(h5), "--force", "--json"], stdout=subprocess.PIPE,
+                       text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"make figures: haff run failed for {cfg} (exit status {p.returncode})")
+    return h5
+
+
 def ensure(run: Run, haff: Path, out_dir: Path, force: bool, log: dict, launcher: list[str] | None = None) -> Path:
     """Makes sure out_dir/<run>.h5 holds the result of `run`; returns its path. With a launcher
     (launcher_from_env) the run is spread over ranks; the file is the same bit for bit."""

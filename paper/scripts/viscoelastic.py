@@ -14,6 +14,7 @@ import h5py
 import numpy as np
 
 from figures import plt, save
+import runs
 
 B = 0.1  # material constant: r = 0.90 at the mean impact speed of T0 = 1
 
@@ -51,17 +52,7 @@ def run(haff: Path, out_dir: Path, say, scale_name: str) -> Path:
     """The ensemble's HDF5 file, simulated unless present with the same configuration text."""
     N, R = SIZES.get(scale_name, DEFAULT_SIZE)
     text = CONFIG.format(N=N, R=R, B=B)
-    cfg = out_dir / "viscoelastic_cooling.toml"
-    h5 = out_dir / "viscoelastic_cooling.h5"
-    if h5.exists() and cfg.exists() and cfg.read_text() == text:
-        say("  viscoelastic_cooling: cached")
-        return h5
-    cfg.write_text(text)
-    p = subprocess.run([str(haff), "run", str(cfg), "-o", str(h5), "--force", "--json"], stdout=subprocess.PIPE,
-                       text=True)
-    if p.returncode != 0:
-        raise SystemExit(f"make figures: haff run failed for {cfg} (exit status {p.returncode})")
-    return h5
+    return runs.run_text(haff, out_dir, "viscoelastic_cooling", text, say)
 
 
 def figure(haff: Path, out_dir: Path, fig_dir: Path, say, scale_name: str) -> list[Path]:

@@ -44,18 +44,10 @@ void steady_temperature(const CheckContext& ctx, Params& p, CheckOutput& out) {
       predict, approx, theory::VacfSonineClosure::standard);
   for (const auto& t : terms)
     if (t == "finite_n") c.model.push_back(finite_n_temperature_term(ss.Ts, in.gas.d, in.N));
-  Figure f;
-  f.title = fmt::format("{}: T(tau)", ctx.variant.name);
-  f.xlabel = "tau (collisions per particle)";
-  f.ylabel = "T";
-  f.xscale = "symlog";
-  f.yscale = "log";
-  f.series.push_back(points("simulation", T.grid, T.mean(), T.error()));
+  Figure f = steady_temperature_figure(fmt::format("{}: T(tau)", ctx.variant.name), T, w.from);
   const auto h = temperature_history(in, GasState::white_noise, approx, T.grid, true);
   f.series.push_back(line("temperature ODE (a2 relaxing)", T.grid, h.T, PlotStyle::dashed));
   f.series.push_back(line("Ts", {T.grid.front(), T.grid.back()}, {ss.Ts, ss.Ts}));
-  f.vlines = {w.from};
-  f.caption = "Ensemble mean temperature approaching the steady state; the marker starts the averaging window.";
   out.figures.push_back(std::move(f));
   out.checks.push_back(std::move(c));
 }

@@ -243,6 +243,19 @@ ModelTerm finite_n_temperature_term(double Ts, int d, long long N) {
                    "bias of about Var(T)/(2T) = T/(dN); twice that bound"};
 }
 
+Figure steady_temperature_figure(std::string title, const Curves& T, double window_from) {
+  Figure f;
+  f.title = std::move(title);
+  f.xlabel = "tau (collisions per particle)";
+  f.ylabel = "T";
+  f.xscale = "symlog";
+  f.yscale = "log";
+  f.series.push_back(points("simulation", T.grid, T.mean(), T.error()));
+  f.vlines = {window_from};
+  f.caption = "Ensemble mean temperature approaching the steady state; the marker starts the averaging window.";
+  return f;
+}
+
 void fill(Check& c, const Estimate& e) {
   c.measured = e.value;
   c.stderr_ = e.stderr_;

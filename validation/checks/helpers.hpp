@@ -96,6 +96,10 @@ void fill(Check& c, const Estimate& e);
 // Var(T)/(2T) = T/(dN); the term is twice that bound.
 ModelTerm finite_n_temperature_term(double Ts, int d, long long N);
 
+// The figure of a steady-temperature check: the ensemble-mean T(tau) with its errors on log axes,
+// the averaging window's start marked; the caller adds the theory's lines.
+Figure steady_temperature_figure(std::string title, const Curves& T, double window_from);
+
 // The check of an estimate against a prediction with Sonine-term variants, as the rate and
 // frequency kinds report it: named after the context, the estimate filled in (its method appended
 // to `estimator`), the prediction at (approximation, standard closure) and the requested computed

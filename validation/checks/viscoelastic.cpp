@@ -16,17 +16,6 @@
 namespace haff::validation::checks {
 
 namespace {
-// Least-squares slope of y against x.
-double slope(const std::vector<double>& x, const std::vector<double>& y) {
-  double mx = 0.0, my = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i], my += y[i];
-  mx /= static_cast<double>(x.size());
-  my /= static_cast<double>(x.size());
-  double sxy = 0.0, sxx = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
-  return sxy / sxx;
-}
-
 // The theory's model of the configured gas; throws unless the rule is viscoelastic with b > 0.
 theory::ViscoelasticModel viscoelastic_model(const md::config::RunConfig& c, const char* kind) {
   if (c.production.rule != md::config::CollisionRule::named("viscoelastic") || !c.production.viscoelastic_b ||
@@ -47,10 +36,9 @@ theory::ViscoelasticModel viscoelastic_model(const md::config::RunConfig& c, con
 // equilibrated temperature, a2 = 0 at the start of production).
 void viscoelastic_cooling_exponent(const CheckContext& ctx, Params& p, CheckOutput& out) {
   const auto& config = ctx.config;
-  if (config.production.rule != md::config::CollisionRule::named("viscoelastic") || !config.production.viscoelastic_b ||
-      config.thermostat.kind != md::config::ThermostatKind::named("none"))
-    throw std::invalid_argument(
-        "viscoelastic_cooling_exponent applies to free cooling with production.rule = \"viscoelastic\"");
+  const theory::ViscoelasticModel model = viscoelastic_model(config, "viscoelastic_cooling_exponent");
+  if (config.thermostat.kind != md::config::ThermostatKind::named("none"))
+    throw std::invalid_argument("viscoelastic_cooling_exponent applies to free cooling (thermostat.kind = \"none\")");
   const Window w = window(p, "tau", 10.0, tau_end(config));
   if (ctx.synthetic) {
     // The synthetic draw follows the constant-r theory, which has no viscoelastic cooling.
@@ -68,9 +56,6 @@ void viscoelastic_cooling_exponent(const CheckContext& ctx, Params& p, CheckOutp
     for (auto& v : row) v = v > 0 ? std::log(v) : std::numeric_limits<double>::quiet_NaN();
   const auto slopes = per_realisation_slopes(x, y, idx, uniform_weights(idx.size()));
 
-  theory::ViscoelasticModel model;
-  model.gas = in.gas;
-  model.b = *config.production.viscoelastic_b;
   const auto t_mean = T.other_mean();
   std::vector<double> times{0.0};
   for (std::size_t i : idx) times.push_back(t_mean[i]);
@@ -85,7 +70,7 @@ void viscoelastic_cooling_exponent(const CheckContext& ctx, Params& p, CheckOutp
       fmt::format("per realisation: least-squares slope of ln T against ln t over tau in [{}, {}] ({} points)", w.from,
                   w.to, idx.size());
   fill(c, mean_over_realisations(slopes));
-  c.predicted = slope(lt, lT);
+  c.predicted = fit_line(lt, lT, uniform_weights(lt.size())).slope;
   c.prediction = fmt::format(
       "the same fit to T(t) of the Brilliantov-Poeschel moment equations for T and a2 (PRE 61, 5573 (2000); "
       "first Sonine order, linear in a2; exact contact-ODE restitution, b = {}), integrated by CVODE from T0 = {:.6g}, "
@@ -160,16 +145,9 @@ void viscoelastic_steady_temperature(const CheckContext& ctx, Params& p, CheckOu
       model.b, model.heating, ss.delta, ss.a2);
   for (const auto& t : terms)
     if (t == "finite_n") c.model.push_back(finite_n_temperature_term(ss.T, in.gas.d, in.N));
-  Figure f;
-  f.title = fmt::format("{}: T(tau) of heated viscoelastic spheres", ctx.variant.name);
-  f.xlabel = "tau (collisions per particle)";
-  f.ylabel = "T";
-  f.xscale = "symlog";
-  f.yscale = "log";
-  f.series.push_back(points("simulation", T.grid, T.mean(), T.error()));
+  Figure f =
+      steady_temperature_figure(fmt::format("{}: T(tau) of heated viscoelastic spheres", ctx.variant.name), T, w.from);
   f.series.push_back(line("Ts (moment equations)", {T.grid.front(), T.grid.back()}, {ss.T, ss.T}));
-  f.vlines = {w.from};
-  f.caption = "Ensemble mean temperature approaching the steady state; the marker starts the averaging window.";
   out.figures.push_back(std::move(f));
   out.checks.push_back(std::move(c));
 }

@@ -2,6 +2,7 @@
 // collision from its sampled normal impact speed) against the moment equations of
 // theory/viscoelastic.hpp: the cooling exponent d ln T / d ln t of free cooling and the temperature
 // reached. Fixed seeds.
+#include <gsl/gsl_fit.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,15 +22,11 @@ namespace {
 namespace th = haff::theory;
 using stats::RunningStats;
 
-// Least-squares slope of y against x.
+// Least-squares slope of y against x (GSL).
 double slope(const std::vector<double>& x, const std::vector<double>& y) {
-  double mx = 0.0, my = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i], my += y[i];
-  mx /= static_cast<double>(x.size());
-  my /= static_cast<double>(x.size());
-  double sxy = 0.0, sxx = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
-  return sxy / sxx;
+  double c0 = 0.0, c1 = 0.0, cov00 = 0.0, cov01 = 0.0, cov11 = 0.0, sumsq = 0.0;
+  gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+  return c1;
 }
 
 // Free cooling from a Maxwellian at T0 = 1 with b = 0.1 (r = 0.90 at the mean impact speed, rising
