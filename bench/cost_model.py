@@ -26,7 +26,7 @@ DENSITY = 0.02
 
 def run(haff, n_particles, tau, edge):
     cmd = [haff, "bench", "engine", "--d", "3", "--N", str(n_particles), "--n", str(DENSITY), "--r", "0.9",
-           "--tau", str(tau), "--seed", "1", "--cell-edge", str(edge), "--json"]
+           "--tau", str(tau), "--seed", "1", "--scheme", "cells", "--cell-edge", str(edge), "--json"]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 

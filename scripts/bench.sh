@@ -56,7 +56,7 @@ json.dump(rows, open(sys.argv[2], "w"), indent=1)
 print(f"{'config':<52} {'scheme':<8} {'coll/s (CPU)':>13} {'coll/s (wall)':>13} {'ns/coll':>9} {'events/coll':>11} {'RSS B/part':>10}")
 def config(j):
     rule = {"rough": f" rough beta={j.get('beta')}", "viscoelastic": f" visco b={j.get('viscoelastic_b')}"}
-    return f"d={j['d']} N={j['N']:.0e} phi={j['phi']:.3f} r={j['r']}" + rule.get(j.get("rule", "constant"), "")
+    return f"d={j['d']} N={j['N']:.0e} phi={j['phi']:.3f} r={j.get('r', '-')}" + rule.get(j.get("rule", "constant"), "")
 for j in rows:
     if j["benchmark"] == "engine":
         print(f"{config(j):<52} {j.get('scheme', 'cells'):<8} {j['collisions_per_s']:>13.0f} {j['collisions_per_wall_s']:>13.0f}"
@@ -82,6 +82,6 @@ for j in rows:
               f" heated/free cost {j['heated_over_free_cost']:.2f}")
 for j in rows:
     if j["benchmark"] == "dsmc":
-        print(f"dsmc {j['kernel']:<12} {j.get('rule', 'constant'):<12} d={j['d']} N={j['N']} r={j['r']}: {j['collisions_per_s']:.3g} coll/s (CPU), {j['ns_per_collision']:.1f} ns/coll")
+        print(f"dsmc {j['kernel']:<12} {j.get('rule', 'constant'):<12} d={j['d']} N={j['N']} r={j.get('r', '-')}: {j['collisions_per_s']:.3g} coll/s (CPU), {j['ns_per_collision']:.1f} ns/coll")
 print(f"\nwritten: {sys.argv[2]}")
 PY

@@ -58,6 +58,15 @@ decltype(auto) with_type_at(std::size_t index, F&& f) {
   }
 }
 
+// Calls f.template operator()<I, T>() for every member T of List, at its position I, in order.
+template <class List, class F>
+void for_each_type(F&& f) {
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (f.template operator()<I, typename TypeAt<I, List>::type>(), ...);
+  }
+  (std::make_index_sequence<List::size>{});
+}
+
 // One member of a list chosen at run time, by position; equality-comparable, named by the member's
 // `name`. The configuration stores its collision rule and its thermostat as such ids.
 template <class List>

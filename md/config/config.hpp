@@ -246,6 +246,14 @@ struct EnumNames<EngineScheme> {
   static constexpr std::array values{EngineScheme::automatic, EngineScheme::cells, EngineScheme::windows};
 };
 
+// The names of E's values, in declaration order.
+template <class E>
+[[nodiscard]] std::vector<std::string> enum_names() {
+  std::vector<std::string> out;
+  for (E e : EnumNames<E>::values) out.emplace_back(name(e));
+  return out;
+}
+
 // The value of E named `value`; otherwise std::invalid_argument naming `key` and the accepted names.
 template <class E>
 [[nodiscard]] E parse_name(std::string_view value, std::string_view key) {

@@ -78,13 +78,6 @@ void from_value(const Value& v, T& field) {
     field = std::get<T>(v);
 }
 
-template <class T>
-std::vector<std::string> enum_choices() {
-  std::vector<std::string> out;
-  for (T e : EnumNames<T>::values) out.emplace_back(name(e));
-  return out;
-}
-
 // Fluent construction of one KeySpec from a field accessor `[](auto& c) -> auto& {...}`.
 class Key {
  public:
@@ -100,7 +93,7 @@ class Key {
       using T = typename Raw::value_type;
       spec_.presence = Presence::optional;
       spec_.kind = kind_of<T>();
-      if constexpr (is_named_choice<T>) spec_.choices = enum_choices<T>();
+      if constexpr (is_named_choice<T>) spec_.choices = enum_names<T>();
       spec_.set = [access](RunConfig& c, const Value& v) {
         T x{};
         from_value(v, x);
@@ -113,7 +106,7 @@ class Key {
       };
     } else {
       spec_.kind = kind_of<Raw>();
-      if constexpr (is_named_choice<Raw>) spec_.choices = enum_choices<Raw>();
+      if constexpr (is_named_choice<Raw>) spec_.choices = enum_names<Raw>();
       spec_.set = [access](RunConfig& c, const Value& v) { from_value(v, access(c)); };
       spec_.get = [access](const RunConfig& c) -> std::optional<Value> { return to_value(access(c)); };
     }
@@ -176,6 +169,14 @@ class Key {
     spec_.required_unless = std::move(c);
     return *this;
   }
+  Key& refused_when_unused() {
+    spec_.refused_when_unused = true;
+    return *this;
+  }
+  Key& refused_when(Condition c, std::string reason) {
+    spec_.refused_when = Refusal{std::move(c), std::move(reason)};
+    return *this;
+  }
   operator KeySpec() const { return spec_; }  // NOLINT(google-explicit-constructor)
 
  private:
@@ -194,60 +195,63 @@ auto compose(Outer outer, Inner inner) {
     return c.member;       \
   }
 
-Condition tc_rule() {
-  return {[](const RunConfig& c) { return c.production.rule == CollisionRule::named("tc"); },
-          "`production.rule` = \"tc\""};
-}
-Condition rough_rule() {
-  return {[](const RunConfig& c) { return c.production.rule == CollisionRule::named("rough"); },
-          "`production.rule` = \"rough\""};
-}
-Condition viscoelastic_rule() {
-  return {[](const RunConfig& c) { return c.production.rule == CollisionRule::named("viscoelastic"); },
-          "`production.rule` = \"viscoelastic\""};
-}
-Condition not_viscoelastic_rule() {
-  return {[](const RunConfig& c) { return c.production.rule != CollisionRule::named("viscoelastic"); },
-          "`production.rule` is not \"viscoelastic\""};
-}
-Condition tc_or_viscoelastic_rule() {
-  return {[](const RunConfig& c) {
-            return c.production.rule == CollisionRule::named("tc") ||
-                   c.production.rule == CollisionRule::named("viscoelastic");
-          },
-          "`production.rule` is \"tc\" or \"viscoelastic\""};
-}
-Condition heated() {
-  return {[](const RunConfig& c) { return c.thermostat.kind != ThermostatKind::named("none"); },
-          "`thermostat.kind` is not \"none\""};
-}
 Condition two_time_on() {
-  return {[](const RunConfig& c) { return !c.sampling.tau_w.empty(); }, "`sampling.tau_w` is not empty"};
+  return {[](const RunConfig& c) { return !c.sampling.tau_w.empty(); }, "`sampling.tau_w` is not empty",
+          "sampling.tau_w"};
 }
 Condition dsmc_solver() {
-  return {[](const RunConfig& c) { return c.system.solver == Solver::dsmc; }, "`system.solver` = \"dsmc\""};
+  return {[](const RunConfig& c) { return c.system.solver == Solver::dsmc; }, "`system.solver` = \"dsmc\"",
+          "system.solver"};
 }
 Condition edmd_solver() {
-  return {[](const RunConfig& c) { return c.system.solver == Solver::edmd; }, "`system.solver` = \"edmd\""};
+  return {[](const RunConfig& c) { return c.system.solver == Solver::edmd; }, "`system.solver` = \"edmd\"",
+          "system.solver"};
 }
 Condition dsmc_kernel(DsmcKernel k, const char* text) {
-  return {[k](const RunConfig& c) { return c.system.solver == Solver::dsmc && c.dsmc.kernel == k; }, text};
+  return {[k](const RunConfig& c) { return c.system.solver == Solver::dsmc && c.dsmc.kernel == k; }, text, ""};
+}
+// "a", "a or b", "a, b or c".
+std::string alternatives(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == items.size() ? " or " : ", ") + items[i];
+  return out;
+}
+
+// The keys an observable reads only when one that needs them is sampled (md/observers/registry.hpp,
+// ObservableNeeds): named in sampling.observables, or in sampling.two_time with waiting times.
+Condition sampled_observable_needs(bool ObservableNeeds::*need) {
+  std::vector<std::string> one_time, two_time;
+  for (const auto& e : observable_registry())
+    if (e.needs.*need) {
+      if (e.kind == ObservableKind::histogram)
+        throw std::logic_error(fmt::format("observable {}: a histogram's needs are not derived", e.name));
+      (e.kind == ObservableKind::one_time ? one_time : two_time).push_back(e.name);
+    }
+  auto names = [](const std::vector<std::string>& v) {
+    std::vector<std::string> quoted;
+    for (const auto& n : v) quoted.push_back("`" + n + "`");
+    return alternatives(quoted);
+  };
+  std::string text;
+  if (!one_time.empty()) text = "`sampling.observables` names " + names(one_time);
+  if (!two_time.empty())
+    text += (text.empty() ? "" : ", or ") + std::string("`sampling.two_time` names ") + names(two_time);
+  return {[one_time, two_time](const RunConfig& c) {
+            auto named = [](const std::vector<std::string>& listed, const std::vector<std::string>& wanted) {
+              return std::find_first_of(listed.begin(), listed.end(), wanted.begin(), wanted.end()) != listed.end();
+            };
+            return named(c.sampling.observables, one_time) ||
+                   (!c.sampling.tau_w.empty() && named(c.sampling.two_time, two_time));
+          },
+          text, ""};
 }
 Condition structure_on() {
-  return {[](const RunConfig& c) {
-            auto named = [](const std::vector<std::string>& v, const char* name) {
-              return std::find(v.begin(), v.end(), name) != v.end();
-            };
-            return named(c.sampling.observables, "structure_factor") ||
-                   named(c.sampling.observables, "velocity_correlation") ||
-                   (!c.sampling.tau_w.empty() && named(c.sampling.two_time, "transverse_correlation"));
-          },
-          "`sampling.observables` names `structure_factor` or `velocity_correlation`, or `sampling.two_time` "
-          "names `transverse_correlation`"};
+  return sampled_observable_needs(&ObservableNeeds::structure);
 }
 Condition histograms_on() {
-  return {[](const RunConfig& c) { return !c.sampling.histogram.tau.empty(); },
-          "`sampling.histogram.tau` is not empty"};
+  return {[](const RunConfig& c) { return !c.sampling.histogram.tau.empty(); }, "`sampling.histogram.tau` is not empty",
+          "sampling.histogram.tau"};
 }
 
 // The six keys of a sampling grid at `prefix`.
@@ -260,10 +264,10 @@ void add_grid(std::vector<KeySpec>& keys, const std::string& prefix, Access grid
                             const auto s = grid(c).spacing;
                             return extra.holds(c) && (s == GridSpacing::linear || s == GridSpacing::log);
                           },
-                          "`" + prefix + ".spacing` is \"linear\" or \"log\"" + also};
+                          "`" + prefix + ".spacing` is \"linear\" or \"log\"" + also, ""};
   const Condition listed{
       [grid, extra](const RunConfig& c) { return extra.holds(c) && grid(c).spacing == GridSpacing::list; },
-      "`" + prefix + ".spacing` = \"list\"" + also};
+      "`" + prefix + ".spacing` = \"list\"" + also, ""};
   Key spacing(prefix + ".spacing", compose(grid, HAFF_FIELD(spacing)));
   spacing
       .doc("How the " + what +
@@ -302,9 +306,66 @@ void add_grid(std::vector<KeySpec>& keys, const std::string& prefix, Access grid
                      .used_when(regular));
 }
 
+// ---- conditions derived from the keys the rules and thermostats declare -------------------------
+
+// Words for "the member of List chosen by `key` is one of those marked in `in`", the shorter way
+// round: `production.rule` = "tc", `production.rule` is not "viscoelastic", `production.rule` is
+// "tc" or "viscoelastic".
+template <class List>
+std::string choice_text(const std::string& key, const std::array<bool, List::size>& in) {
+  std::vector<std::string> yes, no;
+  for (std::size_t i = 0; i < List::size; ++i) (in[i] ? yes : no).push_back(quote_toml(List::names[i]));
+  const std::string subject = "`" + key + "`";
+  if (no.size() < yes.size())
+    return subject + (no.size() == 1 ? " is not " + no[0] : " is none of " + alternatives(no));
+  return subject + (yes.size() == 1 ? " = " + yes[0] : " is " + alternatives(yes));
+}
+
+template <class List, class Access>
+Condition choice_condition(const std::string& key, const std::array<bool, List::size>& in, Access access) {
+  return {[in, access](const RunConfig& c) { return in[access(c).index]; }, choice_text<List>(key, in), key};
+}
+
+// For every key a member of List (the rules or the thermostats, chosen by the key `choice`)
+// declares in its `keys`: used when the chosen member reads it, required (an optional key) when
+// it requires it, or not required (a required key) when it does not.
+template <class List, class Access>
+void derive_member_conditions(std::vector<KeySpec>& keys, const std::string& choice, Access access, bool numeric_only) {
+  std::vector<std::string> declared;
+  for_each_type<List>([&]<std::size_t, class T>() {
+    for (const ParameterKey& key : T::keys)
+      if (std::find(declared.begin(), declared.end(), key.path) == declared.end()) declared.emplace_back(key.path);
+  });
+  for (const auto& path : declared) {
+    const auto spec = std::find_if(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.path == path; });
+    if (spec == keys.end())
+      throw std::logic_error(fmt::format("a member of {} declares the key {}, which the schema lacks", choice, path));
+    if (spec->used_when || spec->required_when || spec->required_unless)
+      throw std::logic_error(
+          fmt::format("{}: its conditions follow from the members of {} that declare it", path, choice));
+    if (numeric_only && spec->kind != Kind::real && spec->kind != Kind::integer && spec->kind != Kind::real_list)
+      throw std::logic_error(fmt::format("{}: a rule's parameter must be numeric", path));
+    std::array<bool, List::size> reads{}, requires_it{}, does_not_require{};
+    for_each_type<List>([&]<std::size_t I, class T>() {
+      for (const ParameterKey& key : T::keys)
+        if (key.path == path) {
+          reads[I] = true;
+          requires_it[I] = key.need == Need::required;
+        }
+      does_not_require[I] = !requires_it[I];
+    });
+    const auto all = [](const auto& a) { return std::find(a.begin(), a.end(), false) == a.end(); };
+    if (!all(reads)) spec->used_when = choice_condition<List>(choice, reads, access);
+    if (spec->presence == Presence::optional && !all(does_not_require))
+      spec->required_when = choice_condition<List>(choice, requires_it, access);
+    if (spec->presence == Presence::required && !all(requires_it))
+      spec->required_unless = choice_condition<List>(choice, does_not_require, access);
+  }
+}
+
 std::vector<KeySpec> build_schema() {
   std::vector<KeySpec> k;
-  const Condition always{[](const RunConfig&) { return true; }, ""};
+  const Condition always{[](const RunConfig&) { return true; }, "", ""};
 
   // [system]
   k.push_back(Key("system.d", HAFF_FIELD(system.d))
@@ -346,7 +407,7 @@ std::vector<KeySpec> build_schema() {
                   .above(0.0)
                   .at_most(1.0)
                   .when_absent("0.4 (solid spheres) with `production.rule` = \"rough\"")
-                  .used_when(rough_rule()));
+                  .refused_when_unused());
   k.push_back(Key("system.solver", HAFF_FIELD(system.solver))
                   .doc("The solver: \"edmd\" (event-driven molecular dynamics of the particles in the box) or "
                        "\"dsmc\" (direct simulation Monte Carlo of the homogeneous Boltzmann-Enskog equation for "
@@ -397,23 +458,21 @@ std::vector<KeySpec> build_schema() {
                   .above(0.0)
                   .at_most(1.0)
                   .required()
-                  .required_unless(viscoelastic_rule())
-                  .used_when(not_viscoelastic_rule()));
+                  .refused_when_unused());
   k.push_back(Key("production.t_c", HAFF_FIELD(production.t_c))
                   .doc("TC-model duration: a collision of a particle that collided less than t_c ago is elastic. "
                        "With `production.rule` = \"viscoelastic\" it adds the TC model to the viscoelastic rule.")
                   .above(0.0)
                   .when_absent("required with `production.rule` = \"tc\"; no TC model with \"viscoelastic\"")
-                  .used_when(tc_or_viscoelastic_rule())
-                  .required_when(tc_rule()));
+                  .refused_when(dsmc_solver(),
+                                "the TC model prevents inelastic collapse, which DSMC (no positions) does not have"));
   k.push_back(Key("production.beta", HAFF_FIELD(production.beta))
                   .doc("Tangential restitution of rough spheres: the tangential relative velocity of the contact "
                        "points g_t becomes -beta g_t; -1 is smooth (no spin exchange), +1 perfectly rough.")
                   .at_least(-1.0)
                   .at_most(1.0)
                   .when_absent("required with `production.rule` = \"rough\"")
-                  .used_when(rough_rule())
-                  .required_when(rough_rule()));
+                  .refused_when_unused());
   k.push_back(Key("production.viscoelastic_b", HAFF_FIELD(production.viscoelastic_b))
                   .doc("Material constant b of viscoelastic spheres, in velocity^(-1/5): an impact at normal "
                        "speed v_n has restitution R(gamma), gamma = b v_n^(1/5), from the viscoelastic Hertz "
@@ -422,8 +481,7 @@ std::vector<KeySpec> build_schema() {
                        "nu^2)); b = 0 is elastic. Refused with any other rule.")
                   .at_least(0.0)
                   .when_absent("required with `production.rule` = \"viscoelastic\"")
-                  .used_when(viscoelastic_rule())
-                  .required_when(viscoelastic_rule()));
+                  .refused_when_unused());
   k.push_back(Key("production.tau_max", HAFF_FIELD(production.tau_max))
                   .doc("Stop when tau = 2 (collisions)/N reaches this value.")
                   .above(0.0)
@@ -448,8 +506,7 @@ std::vector<KeySpec> build_schema() {
   k.push_back(Key("thermostat.A", HAFF_FIELD(thermostat.A))
                   .doc("Noise strength: a kick is v += sqrt(A dt) xi, each component of xi of variance 1/12.")
                   .above(0.0)
-                  .why("0.001: the paper's value.")
-                  .used_when(heated()));
+                  .why("0.001: the paper's value."));
   k.push_back(Key("thermostat.dt", HAFF_FIELD(thermostat.dt))
                   .doc("Time between kicks (white_noise) or mean time between a particle's kicks "
                        "(white_noise_poisson). Must be small against the mean free time for the results not to "
@@ -458,14 +515,11 @@ std::vector<KeySpec> build_schema() {
                   .when_absent("0.1 mean free times at the closed-form steady temperature Ts of the run's d, n, "
                                "sigma, mass, r, A and N (md/thermostats/defaults.hpp); required when r = 1, "
                                "where no steady state exists")
-                  .why("the largest dt inside the converged range of the dt study (paper/dt_study.md).")
-                  .used_when(heated())
-                  .required_when(heated()));
+                  .why("the largest dt inside the converged range of the dt study (paper/dt_study.md)."));
   k.push_back(Key("thermostat.noise", HAFF_FIELD(thermostat.noise))
                   .doc("Distribution of the components of xi: \"uniform\" on [-1/2, 1/2] or \"gaussian\" of the "
                        "same variance 1/12.")
-                  .why("\"uniform\": the paper's scheme.")
-                  .used_when(heated()));
+                  .why("\"uniform\": the paper's scheme."));
 
   // [dsmc]
   k.push_back(Key("dsmc.kernel", HAFF_FIELD(dsmc.kernel))
@@ -665,6 +719,11 @@ std::vector<KeySpec> build_schema() {
                        "written; `haff run --resume` continues from it. Each MPI rank k of K writes its own, with "
                        "\".rank<k>-of-<K>\" appended.")
                   .when_absent("`output.path` with \".checkpoint\" appended"));
+
+  derive_member_conditions<Rules<3>>(
+      k, "production.rule", [](const RunConfig& c) { return c.production.rule; }, true);
+  derive_member_conditions<Thermostats<3>>(
+      k, "thermostat.kind", [](const RunConfig& c) { return c.thermostat.kind; }, false);
   return k;
 }
 
@@ -682,6 +741,17 @@ const std::vector<std::string>& one_time_observable_names() {
 const std::vector<std::string>& two_time_observable_names() {
   static const std::vector<std::string> names = observable_names(ObservableKind::two_time);
   return names;
+}
+
+std::optional<std::vector<double>> numbers_of(const RunConfig& config, std::string_view path) {
+  const KeySpec* spec = find_key(path);
+  if (!spec) throw std::logic_error(fmt::format("no configuration key {}", path));
+  const auto value = spec->get(config);
+  if (!value) return std::nullopt;
+  if (const auto* x = std::get_if<double>(&*value)) return std::vector<double>{*x};
+  if (const auto* n = std::get_if<std::int64_t>(&*value)) return std::vector<double>{static_cast<double>(*n)};
+  if (const auto* v = std::get_if<std::vector<double>>(&*value)) return *v;
+  throw std::logic_error(fmt::format("{} is not a numeric key", path));
 }
 
 const std::vector<KeySpec>& schema() {

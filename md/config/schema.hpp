@@ -30,7 +30,14 @@ enum class Presence {
 // A condition on the rest of the configuration, with its wording for messages and docs.
 struct Condition {
   std::function<bool(const RunConfig&)> holds;
-  std::string text;  // e.g. `thermostat.kind` is not "none"
+  std::string text;     // e.g. `thermostat.kind` is not "none"
+  std::string subject;  // the key it is a condition on, when it is one key's: "thermostat.kind"
+};
+
+// A key that may not be given while `when` holds, and why.
+struct Refusal {
+  Condition when;
+  std::string reason;
 };
 
 struct KeySpec {
@@ -52,6 +59,15 @@ struct KeySpec {
   std::optional<Condition> required_when;
   // Presence::required keys that need not (and may not) be given when this holds.
   std::optional<Condition> required_unless;
+  // The conditions above of a key a collision rule or a thermostat declares (md/common/parameter_key.hpp)
+  // are derived from those declarations (schema.cpp), not written here.
+  //
+  // Giving the key when used_when does not hold is an error instead of a warning (a rule's
+  // parameter under another rule: a run meant to be rough would otherwise quietly simulate smooth
+  // spheres).
+  bool refused_when_unused = false;
+  // The key may not be given, nor a rule chosen that requires it, while this holds.
+  std::optional<Refusal> refused_when;
 
   std::function<void(RunConfig&, const Value&)> set;
   std::function<std::optional<Value>(const RunConfig&)> get;
@@ -74,6 +90,11 @@ const KeySpec* find_key(std::string_view path);
 const std::vector<std::string>& sections();
 // One sentence per section for the docs.
 std::string section_doc(std::string_view section);
+
+// The value of the numeric key `path` as numbers (a scalar as one number), nullopt when it is not
+// set. Rules read their parameters so (md/run/solvers.hpp); throws std::logic_error for a key that
+// is not in the schema or not numeric.
+std::optional<std::vector<double>> numbers_of(const RunConfig& config, std::string_view path);
 
 // Names the observers are known by (sampling.observables / sampling.two_time), for validation.
 const std::vector<std::string>& one_time_observable_names();

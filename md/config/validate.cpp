@@ -10,6 +10,7 @@
 
 #include "md/config/schema.hpp"
 #include "md/init/placement.hpp"
+#include "md/observers/registry.hpp"
 #include "md/thermostats/defaults.hpp"
 #include "theory/closed_form/collisions.hpp"
 #include "theory/closed_form/statics.hpp"
@@ -50,7 +51,7 @@ bool regular(const GridConfig& g) {
 // The default kick interval needs a steady state (0 < r < 1) and valid system parameters; when they
 // are out of range the key stays absent and validation reports the real error.
 void resolve_kick_interval(RunConfig& c) {
-  if (c.thermostat.kind == ThermostatKind::named("none") || c.thermostat.dt) return;
+  if (c.thermostat.dt || !find_key("thermostat.dt")->used_when->holds(c)) return;
   const double r = c.production.r;
   const double sigma = c.system.sigma, mass = c.system.mass, A = c.thermostat.A;
   if (!(r > 0.0 && r < 1.0) || !(sigma > 0.0) || !(mass > 0.0) || !(A > 0.0) || c.system.N < 2) return;
@@ -186,58 +187,79 @@ class Checks {
     }
   }
 
+  // The value of the key a condition is on, as a message quotes it: production.rule = "tc".
+  std::string current(const Condition& condition) const {
+    const KeySpec* subject = find_key(condition.subject);
+    return subject && subject->get(c_) ? fmt::format("{} = {}", condition.subject, format_value(*subject->get(c_)))
+                                       : condition.text;
+  }
+
+  // Keys given where they may not be: refused when unused (a rule's parameter under another
+  // rule), or refused under a condition; a rule that requires a refused key is refused itself.
+  void refused_keys() {
+    for (const auto& spec : schema()) {
+      if (spec.refused_when_unused && spec.used_when && given_.count(spec.path) && !spec.used_when->holds(c_) &&
+          clean({spec.path}))
+        error(fmt::format("{} does not apply with {}: it only has an effect when {}; remove it", spec.path,
+                          current(*spec.used_when), spec.used_when->text),
+              {spec.path});
+      if (!spec.refused_when || !spec.refused_when->when.holds(c_)) continue;
+      const auto& refusal = *spec.refused_when;
+      if (rule_requires(spec.path) && clean({"production.rule"}))
+        error(fmt::format("production.rule = {} is not available with {}: it needs {}, and {}",
+                          quote_toml(name(c_.production.rule)), current(refusal.when), spec.path, refusal.reason),
+              {"production.rule", spec.path});
+      else if (spec.get(c_) && clean({spec.path}))
+        error(fmt::format("{} does not apply with {}: {}; remove it", spec.path, current(refusal.when), refusal.reason),
+              {spec.path});
+    }
+  }
+
+  // Whether the configuration's rule requires the key `path`.
+  bool rule_requires(const std::string& path) const {
+    return with_type_at<Rules<3>>(c_.production.rule.index, [&]<class Rule>() {
+      for (const ParameterKey& key : Rule::keys)
+        if (key.path == path && key.need == Need::required) return true;
+      return false;
+    });
+  }
+
+  // What the configuration's run gives its observers beyond the velocities.
+  bool has(bool ObservableNeeds::*need) const {
+    if (need == &ObservableNeeds::spins)
+      return with_type_at<Rules<3>>(c_.production.rule.index, []<class Rule>() { return has_spins<Rule>; });
+    if (need == &ObservableNeeds::positions) return c_.system.solver == Solver::edmd || c_.dsmc.track_positions;
+    return true;
+  }
+
+  // Every observable sampled must have what it needs (md/observers/registry.hpp, ObservableNeeds).
+  void observable_needs(bool ObservableNeeds::*need, const std::string& lacking) {
+    if (has(need)) return;
+    for (const auto& [list, key] : {std::pair{&c_.sampling.observables, "sampling.observables"},
+                                    std::pair{&c_.sampling.two_time, "sampling.two_time"}})
+      for (const auto& observable : *list)
+        for (const auto& entry : observable_registry())
+          if (entry.name == observable && entry.needs.*need && clean({key}))
+            error(fmt::format("{}: the observable \"{}\" needs {}", key, observable, lacking), {key});
+  }
+
   void production() {
     const auto& p = c_.production;
     required_when();
-    if (p.rule == CollisionRule::named("viscoelastic") && given_.count("production.r") && clean({"production.r"}))
-      error(
-          "production.r does not apply with production.rule = \"viscoelastic\": the restitution of each impact "
-          "follows from its normal speed and production.viscoelastic_b; remove production.r",
-          {"production.r"});
-    if (p.rule != CollisionRule::named("viscoelastic") && given_.count("production.viscoelastic_b") &&
-        clean({"production.viscoelastic_b"}))
-      error(fmt::format("production.viscoelastic_b applies only with production.rule = \"viscoelastic\" (the rule "
-                        "is {})",
-                        quote_toml(name(p.rule))),
-            {"production.viscoelastic_b"});
-    if (c_.system.solver == Solver::dsmc && p.rule == CollisionRule::named("tc") && clean({"production.rule"}))
-      error(
-          "production.rule = \"tc\" is not available with system.solver = \"dsmc\": the TC model prevents "
-          "inelastic collapse, which DSMC (no positions) does not have; use production.rule = \"constant\"",
-          {"production.rule"});
+    refused_keys();
     if (c_.system.solver == Solver::dsmc && c_.dsmc.kernel == DsmcKernel::maxwell &&
-        p.rule != CollisionRule::named("constant") && clean({"production.rule", "dsmc.kernel"}))
+        p.rule != CollisionRule::of<ConstantRestitution>() && clean({"production.rule", "dsmc.kernel"}))
       error(fmt::format("production.rule = {} is not available with dsmc.kernel = \"maxwell\": the Maxwell kernel "
                         "has constant restitution only; use dsmc.kernel = \"hard-sphere\"",
                         quote_toml(name(p.rule))),
             {"production.rule", "dsmc.kernel"});
-    if (c_.system.solver == Solver::dsmc && p.t_c && p.rule != CollisionRule::named("tc") && clean({"production.t_c"}))
-      error(
-          "production.t_c does not apply with system.solver = \"dsmc\": the TC model prevents inelastic collapse, "
-          "which DSMC (no positions) does not have; remove production.t_c",
-          {"production.t_c"});
-    // Rough-sphere keys with another rule are refused, not ignored: a run meant to be rough would
-    // otherwise quietly simulate smooth spheres.
-    for (const char* key : {"production.beta", "system.inertia_q"})
-      if (p.rule != CollisionRule::named("rough") && given_.count(key))
-        error(fmt::format("{} applies only to rough spheres (production.rule = \"rough\"), not to production.rule "
-                          "= {}",
-                          key, quote_toml(name(p.rule))),
-              {key});
-    for (const auto& observable : c_.sampling.observables)
-      if ((observable == "rotational_temperature" || observable == "spin_moments") &&
-          p.rule != CollisionRule::named("rough") && clean({"sampling.observables"}))
-        error(fmt::format("sampling.observables: \"{}\" needs rough particles "
-                          "(production.rule = \"rough\"), not production.rule = {}",
-                          observable, quote_toml(name(p.rule))),
-              {"sampling.observables"});
-    for (const auto& observable : c_.sampling.two_time)
-      if (observable == "angular_velocity_autocorrelation" && p.rule != CollisionRule::named("rough") &&
-          clean({"sampling.two_time"}))
-        error(fmt::format("sampling.two_time: \"angular_velocity_autocorrelation\" needs rough particles "
-                          "(production.rule = \"rough\"), not production.rule = {}",
-                          quote_toml(name(p.rule))),
-              {"sampling.two_time"});
+    std::string spinning;
+    for_each_type<Rules<3>>([&]<std::size_t, class Rule>() {
+      if (has_spins<Rule>) spinning += (spinning.empty() ? "" : " or ") + quote_toml(Rule::name);
+    });
+    observable_needs(&ObservableNeeds::spins,
+                     fmt::format("particle spins (production.rule = {}), not production.rule = {}", spinning,
+                                 quote_toml(name(p.rule))));
     if (!p.tau_max && !p.t_max && !p.collisions_max &&
         clean({"production.tau_max", "production.t_max", "production.collisions_max"}))
       error(
@@ -315,26 +337,10 @@ class Checks {
   // them is an error that names it. (The collisional pressure needs none: DSMC reports each
   // collision's impulse and contact vector.)
   void dsmc_positions() {
-    if (c_.system.solver != Solver::dsmc || c_.dsmc.track_positions) return;
-    for (const auto& name : c_.sampling.two_time)
-      if (name == "mean_square_displacement" && clean({"sampling.two_time"}))
-        error(
-            "sampling.two_time: the observable \"mean_square_displacement\" needs particle positions, which "
-            "system.solver = \"dsmc\" does not have: remove it, or set dsmc.track_positions = true to integrate "
-            "the free flights between collisions",
-            {"sampling.two_time"});
-    for (const auto& name : c_.sampling.observables)
-      if ((name == "structure_factor" || name == "velocity_correlation") && clean({"sampling.observables"}))
-        error(fmt::format("sampling.observables: the observable \"{}\" needs particle positions, which system.solver "
-                          "= \"dsmc\" does not have: remove it, or set dsmc.track_positions = true",
-                          name),
-              {"sampling.observables"});
-    for (const auto& name : c_.sampling.two_time)
-      if (name == "transverse_correlation" && clean({"sampling.two_time"}))
-        error(
-            "sampling.two_time: the observable \"transverse_correlation\" needs particle positions, which "
-            "system.solver = \"dsmc\" does not have: remove it, or set dsmc.track_positions = true",
-            {"sampling.two_time"});
+    observable_needs(&ObservableNeeds::positions,
+                     "particle positions, which system.solver = \"dsmc\" does not have: remove it, or set "
+                     "dsmc.track_positions = true to integrate the free flights between collisions");
+    if (has(&ObservableNeeds::positions)) return;
     if (!c_.output.snapshots.empty() && clean({"output.snapshots"}))
       error(
           "output.snapshots: particle snapshots store positions, which system.solver = \"dsmc\" does not have: "

@@ -197,7 +197,7 @@ class Simulation {
   // ------------------------------------------------------------------------------------------------
   static Rule rule_from(const Parameters& p) {
     RuleParameters rp;
-    rp.r = p.restitution;
+    rp.set(restitution_key.path, p.restitution);
     return Rule(rp);
   }
   void setup() {

@@ -42,12 +42,10 @@ ObservableEntry one_time(std::string name, std::string description, std::string 
   e.series = [=](const RecorderOptions&) {
     return std::vector<SeriesSpec>{SeriesSpec{name, shape, description, units, components, {}}};
   };
-  e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
-    return std::make_unique<R<2>>(s.clock, s.points);
-  };
-  e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
-    return std::make_unique<R<3>>(s.clock, s.points);
-  };
+  e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+    constexpr int D = decltype(d)::value;
+    return std::make_unique<R<D>>(s.clock, s.points);
+  });
   return e;
 }
 
@@ -59,12 +57,16 @@ ObservableEntry two_time(std::string name, std::string summary, std::vector<Seri
   e.kind = ObservableKind::two_time;
   e.summary = std::move(summary);
   e.series = [series](const RecorderOptions&) { return series; };
-  e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
-    return std::make_unique<R<2>>(s.clock, s.waiting, s.lags);
-  };
-  e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
-    return std::make_unique<R<3>>(s.clock, s.waiting, s.lags);
-  };
+  e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+    constexpr int D = decltype(d)::value;
+    return std::make_unique<R<D>>(s.clock, s.waiting, s.lags);
+  });
+  return e;
+}
+
+// An entry with what it needs of the run (ObservableNeeds).
+ObservableEntry needing(ObservableNeeds needs, ObservableEntry e) {
+  e.needs = needs;
   return e;
 }
 
@@ -95,12 +97,10 @@ ObservableEntry velocity_histogram() {
                                {{"bin_edges", s.edges(true)}}});
     return out;
   };
-  e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
-    return std::make_unique<VelocityHistogramRecorder<2>>(s.clock, s.points, s.options.histogram);
-  };
-  e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
-    return std::make_unique<VelocityHistogramRecorder<3>>(s.clock, s.points, s.options.histogram);
-  };
+  e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+    constexpr int D = decltype(d)::value;
+    return std::make_unique<VelocityHistogramRecorder<D>>(s.clock, s.points, s.options.histogram);
+  });
   return e;
 }
 
@@ -135,16 +135,13 @@ ObservableEntry structure_factor() {
         "shells [k], then S, S_par, S_perp, m S_par / T, m S_perp / T",
         shell_constants(w, w.shells())}};
   };
-  e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
-    require_dimension(s, 2, "structure_factor");
-    return std::make_unique<StructureFactorRecorder<2>>(
+  e.needs = {.positions = true, .structure = true};
+  e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+    constexpr int D = decltype(d)::value;
+    require_dimension(s, D, "structure_factor");
+    return std::make_unique<StructureFactorRecorder<D>>(
         s.clock, s.points, make_wave_shells(s.options.box_edges, s.options.sigma, s.options.structure));
-  };
-  e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
-    require_dimension(s, 3, "structure_factor");
-    return std::make_unique<StructureFactorRecorder<3>>(
-        s.clock, s.points, make_wave_shells(s.options.box_edges, s.options.sigma, s.options.structure));
-  };
+  });
   return e;
 }
 
@@ -167,16 +164,13 @@ ObservableEntry velocity_correlation() {
         "bins [r], then g, C_par / T, C_perp / T",
         {{"r", b.centres()}, {"bin_edges", b.edges()}}}};
   };
-  e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
-    require_dimension(s, 2, "velocity_correlation");
-    return std::make_unique<VelocityCorrelationRecorder<2>>(s.clock, s.points, s.options.box_edges,
+  e.needs = {.positions = true, .structure = true};
+  e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+    constexpr int D = decltype(d)::value;
+    require_dimension(s, D, "velocity_correlation");
+    return std::make_unique<VelocityCorrelationRecorder<D>>(s.clock, s.points, s.options.box_edges,
                                                             static_cast<std::size_t>(s.options.structure.mesh));
-  };
-  e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
-    require_dimension(s, 3, "velocity_correlation");
-    return std::make_unique<VelocityCorrelationRecorder<3>>(s.clock, s.points, s.options.box_edges,
-                                                            static_cast<std::size_t>(s.options.structure.mesh));
-  };
+  });
   return e;
 }
 
@@ -205,18 +199,14 @@ ObservableEntry transverse_correlation() {
                    "shells, the first of observables/structure_factor",
                    {}}};
   };
-  e.make2 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
-    require_dimension(s, 2, "transverse_correlation");
-    return std::make_unique<TransverseCorrelationRecorder<2>>(
+  e.needs = {.positions = true, .structure = true};
+  e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+    constexpr int D = decltype(d)::value;
+    require_dimension(s, D, "transverse_correlation");
+    return std::make_unique<TransverseCorrelationRecorder<D>>(
         s.clock, s.waiting, s.lags, make_wave_shells(s.options.box_edges, s.options.sigma, s.options.structure),
         static_cast<std::size_t>(s.options.structure.two_time_shells));
-  };
-  e.make3 = [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
-    require_dimension(s, 3, "transverse_correlation");
-    return std::make_unique<TransverseCorrelationRecorder<3>>(
-        s.clock, s.waiting, s.lags, make_wave_shells(s.options.box_edges, s.options.sigma, s.options.structure),
-        static_cast<std::size_t>(s.options.structure.two_time_shells));
-  };
+  });
   return e;
 }
 
@@ -229,19 +219,24 @@ std::vector<ObservableEntry> build_registry() {
   r.push_back(one_time<CollisionCountRecorder>("collisions", "collision count C since production began", "1"));
   r.push_back(one_time<TemperatureRecorder>(
       "temperature", "granular temperature T = m <|v - V|^2> / d, centre-of-mass frame (V the mean velocity)", energy));
-  r.push_back(one_time<RotationalTemperatureRecorder>(
-      "rotational_temperature",
-      "rotational temperature T_rot = I <|omega|^2> / d_rot of rough particles (d_rot = 3 in 3D, 1 in 2D, "
-      "I = q m sigma^2 / 4; production.rule = \"rough\" only)",
-      energy));
-  r.push_back(one_time<SpinMomentsRecorder>(
-      "spin_moments",
-      "moments of the angular velocities omega of rough particles (mean spin not subtracted), the rotational "
-      "fourth cumulant and the translational-rotational one (d_r = 3 in 3D, 1 in 2D; production.rule = \"rough\" "
-      "only)",
-      "1 / time^2, 1 / time^4, 1, 1", {4},
-      "<|omega|^2>, <|omega|^4>, a2_rot = d_r/(d_r+2) <|omega|^4>/<|omega|^2>^2 - 1, a11 = <|c|^2 |omega|^2>/(<|c|^2> "
-      "<|omega|^2>) - 1 (c = v - V)"));
+  r.push_back(
+      needing({.spins = true},
+              one_time<RotationalTemperatureRecorder>(
+                  "rotational_temperature",
+                  "rotational temperature T_rot = I <|omega|^2> / d_rot of rough particles (d_rot = 3 in 3D, 1 in 2D, "
+                  "I = q m sigma^2 / 4; production.rule = \"rough\" only)",
+                  energy)));
+  r.push_back(needing(
+      {.spins = true},
+      one_time<SpinMomentsRecorder>(
+          "spin_moments",
+          "moments of the angular velocities omega of rough particles (mean spin not subtracted), the rotational "
+          "fourth cumulant and the translational-rotational one (d_r = 3 in 3D, 1 in 2D; production.rule = \"rough\" "
+          "only)",
+          "1 / time^2, 1 / time^4, 1, 1", {4},
+          "<|omega|^2>, <|omega|^4>, a2_rot = d_r/(d_r+2) <|omega|^4>/<|omega|^2>^2 - 1, a11 = <|c|^2 "
+          "|omega|^2>/(<|c|^2> "
+          "<|omega|^2>) - 1 (c = v - V)")));
   r.push_back(
       one_time<KineticEnergyRecorder>("kinetic_energy", "total kinetic energy sum_i m |v_i|^2 / 2, lab frame", energy));
   r.push_back(one_time<CollisionRateRecorder>(
@@ -278,32 +273,36 @@ std::vector<ObservableEntry> build_registry() {
                   "1",
                   "",
                   {}}}));
-  r.push_back(two_time<AngularVelocityAutocorrelationRecorder>(
-      "angular_velocity_autocorrelation",
-      "angular-velocity autocorrelation C_omega(w, w + lag) = (1/N) sum_i omega_i(w) . omega_i(w + lag) of rough "
-      "particles (mean spin not subtracted; production.rule = \"rough\" only), and C_omega / C_omega(w, w)",
-      {SeriesSpec{"angular_velocity_autocorrelation",
-                  {},
-                  "C_omega(w, w + lag) = (1/N) sum_i omega_i(w) . omega_i(w + lag) (2D: the scalar spins)",
-                  "1 / time^2",
-                  "",
-                  {}},
-       SeriesSpec{"angular_velocity_autocorrelation_normalised",
-                  {},
-                  "C_omega(w, w + lag) / C_omega(w, w), per realisation, then averaged",
-                  "1",
-                  "",
-                  {}}}));
-  r.push_back(two_time<MeanSquareDisplacementRecorder>(
-      "mean_square_displacement",
-      "mean-square displacement (1/N) sum_i |x_i(w + lag) - x_i(w) - dX|^2, unwrapped positions, dX the mean "
-      "displacement",
-      {SeriesSpec{"mean_square_displacement",
-                  {},
-                  "(1/N) sum_i |x_i(w + lag) - x_i(w) - dX|^2, unwrapped positions",
-                  "length^2",
-                  "",
-                  {}}}));
+  r.push_back(needing(
+      {.spins = true},
+      two_time<AngularVelocityAutocorrelationRecorder>(
+          "angular_velocity_autocorrelation",
+          "angular-velocity autocorrelation C_omega(w, w + lag) = (1/N) sum_i omega_i(w) . omega_i(w + lag) of rough "
+          "particles (mean spin not subtracted; production.rule = \"rough\" only), and C_omega / C_omega(w, w)",
+          {SeriesSpec{"angular_velocity_autocorrelation",
+                      {},
+                      "C_omega(w, w + lag) = (1/N) sum_i omega_i(w) . omega_i(w + lag) (2D: the scalar spins)",
+                      "1 / time^2",
+                      "",
+                      {}},
+           SeriesSpec{"angular_velocity_autocorrelation_normalised",
+                      {},
+                      "C_omega(w, w + lag) / C_omega(w, w), per realisation, then averaged",
+                      "1",
+                      "",
+                      {}}})));
+  r.push_back(needing(
+      {.positions = true},
+      two_time<MeanSquareDisplacementRecorder>(
+          "mean_square_displacement",
+          "mean-square displacement (1/N) sum_i |x_i(w + lag) - x_i(w) - dX|^2, unwrapped positions, dX the mean "
+          "displacement",
+          {SeriesSpec{"mean_square_displacement",
+                      {},
+                      "(1/N) sum_i |x_i(w + lag) - x_i(w) - dX|^2, unwrapped positions",
+                      "length^2",
+                      "",
+                      {}}})));
   r.push_back(transverse_correlation());
   r.push_back(velocity_histogram());
   return r;

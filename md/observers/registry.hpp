@@ -6,14 +6,16 @@
 // recorders and the result layout from here, and docs/output.md lists it.
 //
 // Adding an observable: write its recorder (a OneTimeRecorder<D> or TwoTimeRecorder<D>, one
-// file in md/observers/) and add one line to build_registry() in registry.cpp. No engine code,
-// no schema code and no output code changes.
+// file in md/observers/) and add one entry to build_registry() in registry.cpp, with what it needs
+// of the run (ObservableNeeds: spins, positions, the structure options). No engine code, no schema
+// or validation code and no output code changes.
 
 #include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -59,21 +61,46 @@ struct RecorderSetup {
 template <int D>
 using RecorderFactory = std::unique_ptr<Recorder<D>> (*)(const RecorderSetup&);
 
+// A recorder's factory in both dimensions, made from one captureless generic lambda
+// `[](auto dimension, const RecorderSetup& s) { return make_unique<R<decltype(dimension)::value>>(...); }`.
+struct RecorderFactories {
+  RecorderFactory<2> make2 = nullptr;
+  RecorderFactory<3> make3 = nullptr;
+};
+template <class Make>
+[[nodiscard]] RecorderFactories in_both_dimensions(Make) {
+  return {[](const RecorderSetup& s) -> std::unique_ptr<Recorder<2>> {
+            return Make{}(std::integral_constant<int, 2>{}, s);
+          },
+          [](const RecorderSetup& s) -> std::unique_ptr<Recorder<3>> {
+            return Make{}(std::integral_constant<int, 3>{}, s);
+          }};
+}
+
+// What an observable needs of the run beyond the particles' velocities. The configuration refuses
+// a run that lacks it (md/config/validate.cpp), and the keys of [sampling.structure] have an effect
+// only when an observable that needs them is sampled (md/config/schema.cpp).
+struct ObservableNeeds {
+  bool spins = false;      // angular velocities: a rule whose particles spin (md/rules/rule.hpp, has_spins)
+  bool positions = false;  // positions (DSMC has them only with dsmc.track_positions)
+  bool structure = false;  // the wave vectors and mesh of [sampling.structure] (RecorderOptions::structure)
+};
+
 struct ObservableEntry {
   std::string name;
   ObservableKind kind = ObservableKind::one_time;
   std::string summary;
+  ObservableNeeds needs;
   // The series a recorder of this observable fills, in the order of its records().
   std::function<std::vector<SeriesSpec>(const RecorderOptions&)> series;
-  RecorderFactory<2> make2 = nullptr;
-  RecorderFactory<3> make3 = nullptr;
+  RecorderFactories factory;
 
   template <int D>
   [[nodiscard]] std::unique_ptr<Recorder<D>> make(const RecorderSetup& setup) const {
     if constexpr (D == 2)
-      return make2(setup);
+      return factory.make2(setup);
     else
-      return make3(setup);
+      return factory.make3(setup);
   }
 };
 

@@ -10,6 +10,7 @@
 //   void resize(N); void shift_time(t0); void permute(new_to_old);
 //   void save(StateArrays&) const; void load(const StateArrays&, N);
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -21,10 +22,12 @@ namespace haff::md {
 struct ConstantRestitution {
   static constexpr const char* name = "constant";
   static constexpr bool reads_time = false;
+  static constexpr std::array keys{restitution_key};
   double r = 1.0;
 
   explicit ConstantRestitution(double restitution = 1.0) : r(restitution) { check_restitution(r); }
-  explicit ConstantRestitution(const RuleParameters& p) : ConstantRestitution(p.r) {}
+  explicit ConstantRestitution(const RuleParameters& p) : ConstantRestitution(p[restitution_key]) {}
+  void set_parameters(const RuleParameters& p) { set_restitution(p[restitution_key]); }
   void set_restitution(double value) {
     check_restitution(value);
     r = value;

@@ -20,6 +20,7 @@
 // linear and angular momentum (orbital about any point plus I omega) are conserved for all r,
 // beta (tests/md/rules/test_rough_spheres.cpp).
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -37,11 +38,18 @@
 
 namespace haff::md {
 
+// production.beta, the tangential restitution (-1: smooth, which the elastic equilibration is, so
+// that it conserves energy and leaves the spins at 0), and system.inertia_q, the moment of inertia
+// I = q m sigma^2 / 4 (0.4: solid spheres).
+inline constexpr ParameterKey tangential_restitution_key{"production.beta", Need::required, "0.4", -1.0, -1.0};
+inline constexpr ParameterKey inertia_key{"system.inertia_q", Need::optional, "0.5", 0.4};
+
 template <int D>
 struct RoughSpheres {
   static_assert(D == 2 || D == 3);
   static constexpr const char* name = "rough";
   static constexpr bool reads_time = false;
+  static constexpr std::array keys{restitution_key, tangential_restitution_key, inertia_key};
   // Spin components per particle.
   static constexpr int spin_components = D == 3 ? 3 : 1;
 
@@ -54,7 +62,8 @@ struct RoughSpheres {
       : r(restitution), beta(tangential_restitution), q(inertia_q) {
     validate();
   }
-  explicit RoughSpheres(const RuleParameters& p) : RoughSpheres(p.r, p.beta, p.inertia_q) {}
+  explicit RoughSpheres(const RuleParameters& p)
+      : RoughSpheres(p[restitution_key], p[tangential_restitution_key], p[inertia_key]) {}
   void validate() const {
     check_restitution(r);
     if (!(beta >= -1.0 && beta <= 1.0))
@@ -71,11 +80,10 @@ struct RoughSpheres {
     beta = value;
     validate();
   }
-  // Production: r and beta (the elastic equilibration before it is smooth, beta = -1, so that it
-  // conserves energy and leaves the spins at 0).
-  void set_production_parameters(const RuleParameters& p) {
-    r = p.r;
-    beta = p.beta;
+  void set_parameters(const RuleParameters& p) {
+    r = p[restitution_key];
+    beta = p[tangential_restitution_key];
+    q = p[inertia_key];
     validate();
   }
 

@@ -11,25 +11,57 @@
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "md/common/parameter_key.hpp"
 #include "md/common/state_arrays.hpp"
 #include "md/common/vec.hpp"
 
 namespace haff::md {
 
-// What a rule is built from: every rule's parameters in one struct, filled from a configuration by
-// md/run/solvers.hpp (rule_parameters). A rule reads the members it needs and ignores the others;
-// a rule with a new parameter adds it here.
-struct RuleParameters {
-  double r = 1.0;               // normal restitution (r = 1 for the elastic equilibration)
-  double t_c = 0.0;             // TC model: the duration after a collision during which collisions are elastic
-  double beta = -1.0;           // rough spheres: tangential restitution (-1: smooth)
-  double inertia_q = 0.4;       // rough spheres: moment of inertia I = q m sigma^2 / 4
-  double viscoelastic_b = 0.0;  // viscoelastic spheres: the material constant (0: elastic)
+// What a rule is built from: the value of each key it declares in `keys` (md/common/parameter_key.hpp),
+// filled from a configuration by md/run/solvers.hpp (rule_parameters). A key that is not set reads
+// as its `absent` value, so RuleParameters{} builds the rule elastic (and smooth, without the TC
+// model). A scalar key holds one value; a list key (a matrix over species, say) its elements in
+// order.
+class RuleParameters {
+ public:
+  RuleParameters& set(std::string_view path, std::vector<double> values) {
+    for (auto& [p, v] : values_)
+      if (p == path) {
+        v = std::move(values);
+        return *this;
+      }
+    values_.emplace_back(std::string(path), std::move(values));
+    return *this;
+  }
+  RuleParameters& set(std::string_view path, double value) { return set(path, std::vector<double>{value}); }
+  // The elements of a list key; {absent} when the key is not set.
+  [[nodiscard]] std::vector<double> values(const ParameterKey& key) const {
+    for (const auto& [p, v] : values_)
+      if (p == key.path) return v;
+    return {key.absent};
+  }
+  // The value of a scalar key.
+  [[nodiscard]] double operator[](const ParameterKey& key) const {
+    const auto v = values(key);
+    if (v.size() != 1)
+      throw std::invalid_argument(fmt::format("{} must be one number, got {} of them", key.path, v.size()));
+    return v.front();
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::vector<double>>> values_;
 };
+
+// production.r, the normal restitution of every rule with a constant one: 1 (elastic) in the
+// equilibration.
+inline constexpr ParameterKey restitution_key{"production.r", Need::required, "0.85", 1.0, 1.0};
 
 // The one check of a normal restitution coefficient: 0 < r <= 1.
 inline void check_restitution(double r) {
@@ -41,7 +73,12 @@ template <class R>
 concept CollisionRule = requires(R rule, const R& crule, std::uint32_t i, double t, StateArrays& out,
                                  const StateArrays& in, const std::vector<std::uint32_t>& new_to_old) {
   { R::name } -> std::convertible_to<const char*>;
+  // The configuration keys it reads (md/common/parameter_key.hpp), and its construction from them.
+  { R::keys.size() } -> std::convertible_to<std::size_t>;
+  { R::keys[0] } -> std::convertible_to<ParameterKey>;
   requires std::constructible_from<R, const RuleParameters&>;
+  // Production sets them anew on the rule the equilibration ran with, keeping its per-particle state.
+  rule.set_parameters(RuleParameters{});
   // 0 < r <= 1 for the pair (i, j) colliding at t with normal speed v_n.
   { crule.restitution(i, i, t, t) } -> std::convertible_to<double>;
   rule.set_restitution(t);
@@ -63,6 +100,13 @@ template <class R>
   else
     return true;
 }
+
+// Whether a rule's particles spin: it hands the observers their angular velocities (spins(),
+// md/common/view.hpp), which the spin observables need (md/observers/registry.hpp).
+template <class R>
+inline constexpr bool has_spins = requires(const R& rule) {
+  rule.spins();
+};
 
 // What a ContactRule did at one contact: the normal part in the engine's own terms (for the
 // virial and the observers) and the tangential velocity change on top of it.

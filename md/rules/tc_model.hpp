@@ -4,6 +4,7 @@
 // collapse (infinitely many collisions in finite time) while leaving a dilute gas untouched when
 // t_c is much shorter than the mean free time.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -17,14 +18,23 @@
 
 namespace haff::md {
 
+// production.t_c, the TC model's duration (0: no TC model).
+inline constexpr ParameterKey tc_duration_key{"production.t_c", Need::required, "0.001", 0.0};
+
 struct TCModel {
   static constexpr const char* name = "tc";
+  static constexpr std::array keys{restitution_key, tc_duration_key};
   double r = 1.0;
   double tc = 0.0;
   std::vector<double> last_collision;  // per particle; -inf before the first
 
   TCModel(double restitution, double contact_duration) : r(restitution), tc(contact_duration) { validate(); }
-  explicit TCModel(const RuleParameters& p) : TCModel(p.r, p.t_c) {}
+  explicit TCModel(const RuleParameters& p) : TCModel(p[restitution_key], p[tc_duration_key]) {}
+  void set_parameters(const RuleParameters& p) {
+    r = p[restitution_key];
+    tc = p[tc_duration_key];
+    validate();
+  }
   void validate() const {
     check_restitution(r);
     if (!(tc >= 0.0)) throw std::invalid_argument(fmt::format("the TC duration t_c must be >= 0, got {}", tc));

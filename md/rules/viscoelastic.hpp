@@ -11,6 +11,7 @@
 // model of md/rules/tc_model.hpp on top (t_c > 0): a collision within t_c of either partner's
 // previous collision is elastic. Same interface as md/rules/constant_restitution.hpp.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -21,23 +22,33 @@
 #include "md/common/permute.hpp"
 #include "md/common/state_arrays.hpp"
 #include "md/rules/rule.hpp"
+#include "md/rules/tc_model.hpp"
 #include "theory/closed_form/viscoelastic_table.hpp"
 
 namespace haff::md {
 
+// production.viscoelastic_b, the material constant (0: elastic, the equilibration's value).
+inline constexpr ParameterKey viscoelastic_b_key{"production.viscoelastic_b", Need::required, "0.3", 0.0, 0.0};
+
 struct ViscoelasticRestitution {
   static constexpr const char* name = "viscoelastic";
+  // No constant r; the TC model is optional. (The contract cases' b = 0.3 gives r = 0.72 at the
+  // thermal impact speed.)
+  static constexpr std::array keys{viscoelastic_b_key, optional_key(tc_duration_key)};
 
   // Built by the run driver for the elastic equilibration (b = 0) with the configuration's t_c;
-  // production then sets b (set_production_parameters, from md/run/solvers.hpp).
-  explicit ViscoelasticRestitution(const RuleParameters& p) : ViscoelasticRestitution(p.viscoelastic_b, p.t_c) {}
-  void set_production_parameters(const RuleParameters& p) { set_material_constant(p.viscoelastic_b); }
+  // production then sets b (set_parameters, from md/run/solvers.hpp).
+  explicit ViscoelasticRestitution(const RuleParameters& p)
+      : ViscoelasticRestitution(p[viscoelastic_b_key], p[tc_duration_key]) {}
+  void set_parameters(const RuleParameters& p) {
+    set_material_constant(p[viscoelastic_b_key]);
+    set_contact_duration(p[tc_duration_key]);
+  }
   // b: the material constant; tc: the TC-model duration (0: no TC model).
   explicit ViscoelasticRestitution(double b = 0.0, double tc = 0.0)
-      : table_(&theory::closed_form::viscoelastic_restitution_table()), tc_(tc) {
+      : table_(&theory::closed_form::viscoelastic_restitution_table()) {
     set_material_constant(b);
-    if (!(tc_ >= 0.0) || !std::isfinite(tc_))
-      throw std::invalid_argument("the TC duration t_c must be >= 0, got " + std::to_string(tc_));
+    set_contact_duration(tc);
   }
 
   void set_material_constant(double b) {
@@ -45,6 +56,11 @@ struct ViscoelasticRestitution {
       throw std::invalid_argument("the material constant b must be finite and >= 0, got " + std::to_string(b));
     b_ = b;
     sqrt_b_ = std::sqrt(b);
+  }
+  void set_contact_duration(double tc) {
+    if (!(tc >= 0.0) || !std::isfinite(tc))
+      throw std::invalid_argument("the TC duration t_c must be >= 0, got " + std::to_string(tc));
+    tc_ = tc;
   }
   [[nodiscard]] double material_constant() const { return b_; }
   [[nodiscard]] double contact_duration() const { return tc_; }

@@ -9,6 +9,7 @@
 // T0, m, system.seed, k), so that EDMD and DSMC ensembles differ only by their dynamics; the
 // engine also places the particles (md::make_initial_state), DSMC has no positions.
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -17,6 +18,7 @@
 
 #include "md/common/state_arrays.hpp"
 #include "md/config/config.hpp"
+#include "md/config/schema.hpp"
 #include "md/dsmc/instances.hpp"
 #include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
@@ -24,14 +26,19 @@
 
 namespace haff::md::run {
 
-// The parameters of the rule in the elastic equilibration (r = 1, smooth) or in production.
-inline RuleParameters rule_parameters(const config::RunConfig& c, bool production) {
+// The parameters of a rule in production or in the elastic equilibration: every key the rule
+// declares (Rule::keys, md/common/parameter_key.hpp) at its configured value, or in the
+// equilibration at its elastic value where it has one (r = 1, smooth, b = 0). A key the
+// configuration leaves out reads as its `absent` value.
+template <class Rule>
+RuleParameters rule_parameters(const config::RunConfig& c, bool production) {
   RuleParameters p;
-  p.r = production ? c.production.r : 1.0;
-  p.t_c = c.production.t_c.value_or(0.0);
-  p.beta = production ? c.production.beta.value_or(-1.0) : -1.0;
-  p.inertia_q = c.system.inertia_q.value_or(p.inertia_q);
-  p.viscoelastic_b = production ? c.production.viscoelastic_b.value_or(0.0) : 0.0;
+  for (const ParameterKey& key : Rule::keys) {
+    auto values = config::numbers_of(c, key.path);
+    if (!values) continue;
+    if (!production && key.elastic) std::fill(values->begin(), values->end(), *key.elastic);
+    p.set(key.path, std::move(*values));
+  }
   return p;
 }
 
@@ -52,17 +59,13 @@ inline ThermostatParameters thermostat_parameters(const config::RunConfig& c, st
 // md/thermostats/thermostat.hpp require the constructors).
 template <class Rule>
 Rule make_rule(const config::RunConfig& c) {
-  return Rule(rule_parameters(c, false));
+  return Rule(rule_parameters<Rule>(c, false));
 }
 
-// Switches a solver's rule to production: its restitution, and the parameters beyond it of a rule
-// that has them (set_production_parameters).
+// Switches a solver's rule, built for the equilibration, to production's parameters.
 template <class Rule>
 void start_production_rule(Rule& rule, const config::RunConfig& c) {
-  if constexpr (requires { rule.set_production_parameters(RuleParameters{}); })
-    rule.set_production_parameters(rule_parameters(c, true));
-  else
-    rule.set_restitution(c.production.r);
+  rule.set_parameters(rule_parameters<Rule>(c, true));
 }
 template <class Thermostat>
 Thermostat make_thermostat(const config::RunConfig& c, std::int64_t realisation) {

@@ -19,6 +19,7 @@
 //   Life cycle: start(t, ids), stop(), shift_time(t0), permute(new_to_old), save(StateArrays&),
 //     load(const StateArrays&, N).
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -32,6 +33,7 @@ namespace haff::md {
 template <int D>
 struct NoThermostat {
   static constexpr const char* name = "none";
+  static constexpr std::array<ParameterKey, 0> keys{};
   static constexpr bool has_global_actions = false;
   static constexpr bool has_particle_events = false;
   static constexpr bool global_action_changes_all = false;

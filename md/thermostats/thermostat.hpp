@@ -4,6 +4,7 @@
 // times (global actions) or on single particles at their own times (particle events); it never
 // measures.
 
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
@@ -14,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "md/common/enumerations.hpp"
+#include "md/common/parameter_key.hpp"
 #include "md/common/state_arrays.hpp"
 #include "md/common/vec.hpp"
 
@@ -21,7 +23,7 @@ namespace haff::md {
 
 // What a thermostat is built from: every thermostat's parameters in one struct, filled from a
 // configuration by md/run/solvers.hpp (thermostat_parameters). A thermostat reads the members it
-// needs; one with a new parameter adds it here.
+// needs and declares their keys in `keys`; one with a new parameter adds it here and there.
 struct ThermostatParameters {
   double A = 0.001;  // noise strength (the paper: 0.001)
   double dt = 1.0;   // time between kicks (see md/thermostats/defaults.hpp)
@@ -39,10 +41,18 @@ struct ThermostatParameters {
   }
 };
 
+// The keys of the white-noise thermostats: the noise strength, the kick interval (required; the
+// configuration's default is 0.1 mean free times at the steady temperature, md/config/validate.cpp)
+// and the distribution of the increments.
+inline constexpr ParameterKey noise_strength_key{"thermostat.A", Need::optional, "0.01"};
+inline constexpr ParameterKey kick_interval_key{"thermostat.dt", Need::required, "0.05"};
+inline constexpr ParameterKey noise_distribution_key{"thermostat.noise", Need::optional, "\"gaussian\""};
+
 template <class T, int D>
 concept ThermostatFor = requires(T thermostat, const T& cthermostat, std::uint32_t i, double t, Vec<D>& v,
                                  StateArrays& out, const StateArrays& in, const std::vector<std::uint32_t>& ids) {
   { T::name } -> std::convertible_to<const char*>;
+  { T::keys.size() } -> std::convertible_to<std::size_t>;  // the configuration keys it reads
   requires std::constructible_from<T, const ThermostatParameters&>;
   { T::has_global_actions } -> std::convertible_to<bool>;
   { T::has_particle_events } -> std::convertible_to<bool>;

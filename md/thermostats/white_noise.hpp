@@ -9,6 +9,7 @@
 // kick does not depend on memory order or thread count, and a restart continues the stream from
 // the saved kick index.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -30,6 +31,7 @@ template <int D>
 class WhiteNoise {
  public:
   static constexpr const char* name = "white_noise";
+  static constexpr std::array keys{noise_strength_key, kick_interval_key, noise_distribution_key};
   static constexpr bool has_global_actions = true;
   static constexpr bool has_particle_events = false;
   static constexpr bool global_action_changes_all = true;

@@ -11,6 +11,7 @@
 // waiting time, independent of memory order; a restart continues from the saved per-particle
 // kick counts and times.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -28,6 +29,7 @@ template <int D>
 class WhiteNoisePoisson {
  public:
   static constexpr const char* name = "white_noise_poisson";
+  static constexpr std::array keys{noise_strength_key, kick_interval_key, noise_distribution_key};
   static constexpr bool has_global_actions = false;
   static constexpr bool has_particle_events = true;
   static constexpr bool global_action_changes_all = false;

@@ -51,6 +51,11 @@ add_test(NAME app.bench_studies
          COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench_studies.py $<TARGET_FILE:haff>)
 set_tests_properties(app.bench_studies PROPERTIES LABELS app TIMEOUT 120)
 
+# `haff bench engine` and `haff bench dsmc` through the run driver: scheme, rule parameters, errors.
+add_test(NAME app.bench_run_driver
+         COMMAND ${HAFF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench_run_driver.py $<TARGET_FILE:haff>)
+set_tests_properties(app.bench_run_driver PROPERTIES LABELS app TIMEOUT 120)
+
 # The fault-injection suite.
 add_subdirectory(faults)
 

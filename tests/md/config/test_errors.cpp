@@ -37,19 +37,20 @@ TEST(ConfigErrors, UnknownKeyIsNamedWithSuggestionAndAllowedKeys) {
 // smooth spheres), required or range-checked under the rough rule.
 TEST(ConfigErrors, RoughSphereKeysApplyOnlyToTheRoughRule) {
   expect_single_error({"production.beta=0.5"},
-                      "production.beta applies only to rough spheres (production.rule = \"rough\"), not to "
-                      "production.rule = \"constant\"");
+                      "production.beta does not apply with production.rule = \"constant\": it only has an effect "
+                      "when `production.rule` = \"rough\"; remove it");
   expect_single_error({"production.rule=\"tc\"", "production.t_c=0.001", "system.inertia_q=0.5"},
-                      "system.inertia_q applies only to rough spheres");
+                      "system.inertia_q does not apply with production.rule = \"tc\"");
   expect_single_error({"production.rule=\"rough\""}, "production.beta is required when `production.rule` = \"rough\"");
   expect_single_error({"production.rule=\"rough\"", "production.beta=1.5"}, "production.beta");
   expect_single_error({"production.rule=\"rough\"", "production.beta=0.5", "system.inertia_q=0"}, "system.inertia_q");
   expect_single_error({"sampling.observables=[\"temperature\", \"rotational_temperature\"]"},
-                      "\"rotational_temperature\" needs rough particles");
+                      "sampling.observables: the observable \"rotational_temperature\" needs particle spins "
+                      "(production.rule = \"rough\"), not production.rule = \"constant\"");
   expect_single_error({"sampling.observables=[\"temperature\", \"spin_moments\"]"},
-                      "\"spin_moments\" needs rough particles");
+                      "the observable \"spin_moments\" needs particle spins");
   expect_single_error({"sampling.two_time=[\"angular_velocity_autocorrelation\"]"},
-                      "sampling.two_time: \"angular_velocity_autocorrelation\" needs rough particles");
+                      "sampling.two_time: the observable \"angular_velocity_autocorrelation\" needs particle spins");
   // DSMC has rough spheres with the hard-sphere kernel only.
   EXPECT_TRUE(
       errors_of(minimal_toml, {"production.rule=\"rough\"", "production.beta=0.5", "system.solver=\"dsmc\""}).empty());

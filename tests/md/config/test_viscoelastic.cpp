@@ -51,13 +51,19 @@ TEST(ViscoelasticConfig, KeysThatDoNotApplyAreErrorsNamingThem) {
   expect_single_error(viscoelastic_toml, {"production.r=0.9"},
                       "production.r does not apply with production.rule = \"viscoelastic\"");
   expect_single_error(test::minimal_toml, {"production.viscoelastic_b=0.1"},
-                      "production.viscoelastic_b applies only with production.rule = \"viscoelastic\"");
+                      "production.viscoelastic_b does not apply with production.rule = \"constant\": it only has an "
+                      "effect when `production.rule` = \"viscoelastic\"");
   // DSMC has viscoelastic spheres with the hard-sphere kernel, without the TC model.
   EXPECT_TRUE(test::load(viscoelastic_toml, {"system.solver=\"dsmc\""}).warnings.empty());
   expect_single_error(viscoelastic_toml, {"system.solver=\"dsmc\"", "dsmc.kernel=\"maxwell\""},
                       "production.rule = \"viscoelastic\" is not available with dsmc.kernel = \"maxwell\"");
   expect_single_error(viscoelastic_toml, {"system.solver=\"dsmc\"", "production.t_c=0.001"},
-                      "production.t_c does not apply with system.solver = \"dsmc\"");
+                      "production.t_c does not apply with system.solver = \"dsmc\": the TC model prevents inelastic "
+                      "collapse, which DSMC (no positions) does not have; remove it");
+  // The TC rule, which requires production.t_c, is itself refused there.
+  expect_single_error(test::minimal_toml, {"system.solver=\"dsmc\"", "production.rule=\"tc\"", "production.t_c=0.001"},
+                      "production.rule = \"tc\" is not available with system.solver = \"dsmc\": it needs "
+                      "production.t_c, and the TC model prevents inelastic collapse");
   // The other rules still need production.r.
   const std::string constant_without_r = "[system]\nN = 100\n[production]\ntau_max = 10.0\n";
   expect_single_error(constant_without_r, {}, "production.r is required");

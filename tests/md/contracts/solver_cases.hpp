@@ -1,15 +1,16 @@
 #pragma once
-// The solver instances the contract tests run on, generated from the rule and thermostat lists
-// (md/rules/rule_list.hpp, md/thermostats/thermostat_list.hpp, and the DSMC rules of
-// md/dsmc/instances.hpp), so that a new member is covered without a change here: every rule on
-// both engine schemes in 3D and in 2D, every DSMC rule in 3D and in 2D, every thermostat on both
-// engine schemes and on DSMC. Each instance is built from a small configuration through the
-// run driver's SolverOps (md/run/solvers.hpp), exactly as `haff run` builds it.
+// The solver instances the contract tests run on: a cartesian product of the solvers (the cell and
+// the windowed engine, DSMC with the hard-sphere kernel), the dimensions and the lists of rules and
+// thermostats (md/rules/rule_list.hpp, md/thermostats/thermostat_list.hpp), less the combinations a
+// solver does not have (DSMC's rules, md/dsmc/instances.hpp). A new member is covered without a
+// change here. Each instance is built from a small configuration through the run driver's
+// SolverOps (md/run/solvers.hpp), exactly as `haff run` builds it; the rule's and the thermostat's
+// keys take the examples they declare (md/common/parameter_key.hpp).
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
-#include <type_traits>
 
 #include "md/config/load.hpp"
 #include "md/dsmc/instances.hpp"
@@ -20,57 +21,64 @@
 
 namespace haff::md::contracts {
 
-// Keys a rule needs; a rule with required keys adds them here. The viscoelastic rule has no
-// constant r: b = 0.3 gives r = 0.72 at the thermal impact speed.
-inline std::string rule_keys(const std::string& rule) {
-  if (rule == "viscoelastic") return "viscoelastic_b = 0.3\n";
-  std::string keys = "r = 0.85\n";
-  if (rule == "tc") keys += "t_c = 0.001\n";
-  if (rule == "rough") keys += "beta = 0.4\n";
-  return keys;
-}
+// The solvers, each as the configuration names it and with the rules it has.
+struct CellEngine {
+  template <int D, class Rule, class Thermostat>
+  using type = Engine<D, Rule, Thermostat>;
+  template <int D, class Rule>
+  static constexpr bool has = true;
+  static constexpr const char *solver = "edmd", *section = "engine", *keys = "scheme = \"cells\"\n";
+};
+struct WindowedEngine {
+  template <int D, class Rule, class Thermostat>
+  using type = windows::Engine<D, Rule, Thermostat>;
+  template <int D, class Rule>
+  static constexpr bool has = true;
+  static constexpr const char *solver = "edmd", *section = "engine", *keys = "scheme = \"windows\"\n";
+};
+struct Dsmc {
+  template <int D, class Rule, class Thermostat>
+  using type = dsmc::Simulation<D, dsmc::HardSphereKernel<D>, Thermostat, Rule>;
+  template <int D, class Rule>
+  static constexpr bool has = dsmc::has_rule<Rule, D>;
+  static constexpr const char *solver = "dsmc", *section = "dsmc", *keys = "kernel = \"hard-sphere\"\n";
+};
 
-inline std::string case_toml(int d, const std::string& solver, const std::string& scheme, const std::string& rule,
-                             const std::string& thermostat) {
-  std::string t = "[system]\nd = " + std::to_string(d) + "\nN = 400\nn = " + (d == 3 ? "0.05" : "0.1") +
-                  "\nseed = 5\nsolver = \"" + solver + "\"\n[equilibration]\ntau = 2.0\n";
-  t += "[production]\ntau_max = 6.0\nrule = \"" + rule + "\"\n" + rule_keys(rule);
-  t += "[thermostat]\nkind = \"" + thermostat + "\"\n";
-  if (thermostat != "none") t += "A = 0.01\n";
-  if (thermostat != "none" && rule == "viscoelastic") t += "dt = 0.05\n";  // its default needs a constant r
-  if (solver == "dsmc") t += "[dsmc]\nkernel = \"hard-sphere\"\n";
-  if (solver == "edmd") t += "[engine]\nscheme = \"" + scheme + "\"\n";
-  t += "[sampling]\ntau_w = []\n[ensemble]\nrealisations = 2\n";
+// The configuration of a case: a small gas, the solver's keys, and every key of the rule and the
+// thermostat that has an example, in its section.
+template <int D, class Solver, class Rule, class Thermostat>
+std::string case_toml() {
+  std::map<std::string, std::string> sections;
+  sections["system"] = "d = " + std::to_string(D) + "\nN = 400\nn = " + (D == 3 ? "0.05" : "0.1") +
+                       "\nseed = 5\nsolver = \"" + Solver::solver + "\"\n";
+  sections[Solver::section] = Solver::keys;
+  sections["equilibration"] = "tau = 2.0\n";
+  sections["production"] = std::string("tau_max = 6.0\nrule = \"") + Rule::name + "\"\n";
+  sections["thermostat"] = std::string("kind = \"") + Thermostat::name + "\"\n";
+  sections["sampling"] = "tau_w = []\n";
+  sections["ensemble"] = "realisations = 2\n";
+  auto add = [&](const ParameterKey& key) {
+    if (key.example.empty()) return;
+    const auto dot = key.path.rfind('.');
+    sections[std::string(key.path.substr(0, dot))] +=
+        std::string(key.path.substr(dot + 1)) + " = " + std::string(key.example) + "\n";
+  };
+  for (const auto& key : Rule::keys) add(key);
+  for (const auto& key : Thermostat::keys) add(key);
+  std::string t;
+  for (const auto& [name, keys] : sections) t += "[" + name + "]\n" + keys;
   return t;
 }
 
-template <class Sim>
-struct IsDsmc : std::false_type {};
-template <int D, class K, class T, class R>
-struct IsDsmc<dsmc::Simulation<D, K, T, R>> : std::true_type {};
-template <class Sim>
-struct IsWindows : std::false_type {};
-template <int D, class R, class T>
-struct IsWindows<windows::Engine<D, R, T>> : std::true_type {};
-
-template <class S>
+template <int D, class Solver, class Rule, class Thermostat>
 struct Case {
-  using Sim = S;
-  static constexpr int dimension = run::SolverOps<S>::dimension;
+  using Sim = typename Solver::template type<D, Rule, Thermostat>;
+  static constexpr int dimension = D;
   static config::RunConfig config() {
-    const std::string thermostat = S::thermostat_type::name;
-    std::string toml;
-    if constexpr (IsDsmc<S>::value)
-      toml = case_toml(dimension, "dsmc", "cells", S::rule_type::name, thermostat);
-    else
-      toml = case_toml(dimension, "edmd", IsWindows<S>::value ? "windows" : "cells", S::rule_type::name, thermostat);
-    return config::load_string(toml, "contract.toml").config;
+    return config::load_string(case_toml<D, Solver, Rule, Thermostat>(), "contract.toml").config;
   }
 };
 
-// The cases: every rule on the cell engine in 3D and 2D and on the windowed engine in 3D; every
-// DSMC rule in 3D (free) and 2D (white noise); every thermostat on both engine schemes and on DSMC. Joined into one
-// ::testing::Types.
 template <class... Lists>
 struct Join;
 template <class... Ts>
@@ -80,25 +88,24 @@ struct Join<TypeList<Ts...>> {
 template <class... As, class... Bs, class... Rest>
 struct Join<TypeList<As...>, TypeList<Bs...>, Rest...> : Join<TypeList<As..., Bs...>, Rest...> {};
 
-template <template <int> class Thermostat>
-using ThermostatCases = TypeList<Case<Engine<3, ConstantRestitution, Thermostat<3>>>,
-                                 Case<windows::Engine<2, ConstantRestitution, Thermostat<2>>>,
-                                 Case<dsmc::Simulation<3, dsmc::HardSphereKernel<3>, Thermostat<3>>>,
-                                 Case<dsmc::Simulation<2, dsmc::HardSphereKernel<2>, Thermostat<2>>>>;
+// Case<D, Solver, Rule, Thermostat> for every rule of RuleList the solver has and every thermostat
+// of ThermostatList.
+template <int D, class Solver, class RuleList, class ThermostatList>
+struct Product;
+template <int D, class Solver, class... Rules, class... Thermostats>
+struct Product<D, Solver, TypeList<Rules...>, TypeList<Thermostats...>> {
+  template <class Rule>
+  using Row =
+      std::conditional_t<Solver::template has<D, Rule>, TypeList<Case<D, Solver, Rule, Thermostats>...>, TypeList<>>;
+  using type = typename Join<TypeList<>, Row<Rules>...>::type;
+};
 
-#define HAFF_TEST_RULE_CASES_3D(R, D, ...) \
-  , Case<Engine<3, R, NoThermostat<3>>>, Case<windows::Engine<3, R, WhiteNoise<3>>>
-#define HAFF_TEST_RULE_CASES_2D(R, D, ...) , Case<Engine<2, R, WhiteNoise<2>>>
-#define HAFF_TEST_DSMC_RULE_CASES(R, D, T) , Case<dsmc::Simulation<D, dsmc::HardSphereKernel<D>, T<D>, R>>
-#define HAFF_TEST_THERMOSTAT_CASES(T, ...) , ThermostatCases<T>
-using AllCases = Join<DropLeadingVoid<
-    TypeList<void HAFF_MD_RULES(HAFF_TEST_RULE_CASES_3D, 3) HAFF_MD_RULES(HAFF_TEST_RULE_CASES_2D, 2) HAFF_DSMC_RULES(
-        HAFF_TEST_DSMC_RULE_CASES, 3, NoThermostat) HAFF_DSMC_RULES(HAFF_TEST_DSMC_RULE_CASES, 2, WhiteNoise)>>::type
-                          HAFF_MD_THERMOSTATS(HAFF_TEST_THERMOSTAT_CASES)>::type;
-#undef HAFF_TEST_DSMC_RULE_CASES
-#undef HAFF_TEST_RULE_CASES_3D
-#undef HAFF_TEST_RULE_CASES_2D
-#undef HAFF_TEST_THERMOSTAT_CASES
+template <int D, class Solver>
+using SolverCases = typename Product<D, Solver, Rules<D>, Thermostats<D>>::type;
+
+// Every rule with every thermostat on each solver, in 3D and in 2D.
+using AllCases = Join<SolverCases<3, CellEngine>, SolverCases<3, WindowedEngine>, SolverCases<3, Dsmc>,
+                      SolverCases<2, CellEngine>, SolverCases<2, WindowedEngine>, SolverCases<2, Dsmc>>::type;
 
 template <class List>
 struct AsGoogleTestTypes;

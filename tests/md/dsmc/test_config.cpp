@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "md/config/load.hpp"
 #include "md/config/serialise.hpp"
+#include "md/dsmc/instances.hpp"
 
 namespace haff::md::config {
 namespace {
@@ -76,6 +78,23 @@ TEST(DsmcConfig, ObservablesThatNeedPositionsAreRejected) {
   // Fine: the same with tracked positions, and the collisional pressure without them.
   EXPECT_EQ(error_of(base, {"sampling.two_time=[\"mean_square_displacement\"]", "dsmc.track_positions=true"}), "");
   EXPECT_EQ(error_of(base, {"sampling.observables=[\"temperature\", \"pressure\"]"}), "");
+}
+
+// The configuration refuses a rule with DSMC exactly when the solver has no instance of it
+// (md/dsmc/instances.hpp): a rule that requires a key DSMC refuses (the TC model's t_c).
+TEST(DsmcConfig, RulesAreRefusedExactlyWhenDsmcLacksThem) {
+  for_each_type<Rules<3>>([&]<std::size_t, class Rule>() {
+    std::vector<std::string> sets{std::string("production.rule=\"") + Rule::name + "\""};
+    for (const ParameterKey& key : Rule::keys)
+      if (key.need == Need::required) sets.push_back(std::string(key.path) + "=" + std::string(key.example));
+    const std::string error = error_of("[system]\nN = 1000\nsolver = \"dsmc\"\n[production]\ntau_max = 10.0\n", sets);
+    if (dsmc::has_rule<Rule, 3>)
+      EXPECT_EQ(error, "") << Rule::name;
+    else
+      EXPECT_NE(error.find(std::string("production.rule = \"") + Rule::name + "\" is not available with system.solver"),
+                std::string::npos)
+          << Rule::name << ": " << error;
+  });
 }
 
 TEST(DsmcConfig, KeysWithoutEffectWarn) {

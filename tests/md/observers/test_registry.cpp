@@ -55,7 +55,7 @@ TEST(ObservableRegistry, EveryEntryMatchesItsDeclaredSeries) {
   c.system.n = 0.05;
   c.sampling.structure.mesh = 8;
   for (const auto& e : observable_registry()) {
-    ASSERT_TRUE(e.series && e.make2 && e.make3) << e.name;
+    ASSERT_TRUE(e.series && e.factory.make2 && e.factory.make3) << e.name;
     check_shapes<2>(e, c);
     check_shapes<3>(e, c);
   }

@@ -9,6 +9,7 @@
 
 #include "md/rules/rough_spheres.hpp"
 #include "tests/support/engine_test_support.hpp"
+#include "tests/support/statistics.hpp"
 
 namespace haff::md {
 namespace {
@@ -30,17 +31,8 @@ Hcs hcs(int d, double r, double beta, double q) {
   return {R, -(Mtt + Mtr * R)};
 }
 
-struct Stats {
-  double mean, se;
-};
-Stats mean_and_se(const std::vector<double>& x) {
-  double m = 0;
-  for (double v : x) m += v;
-  m /= static_cast<double>(x.size());
-  double s2 = 0;
-  for (double v : x) s2 += (v - m) * (v - m);
-  return {m, std::sqrt(s2 / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()))};
-}
+using testing::mean_and_se;
+using testing::Stats;
 
 // Free cooling from a Maxwellian with zero spins; the ratio has relaxed by tau = 30 (its
 // approach rate is 0.27 per collision here, e^-8), and is read at tau = 30, 35, 40 in each of 6
