@@ -6,7 +6,7 @@
 //   [validation]
 //   title = "..."                     one line for the report
 //   rationale = """..."""             why this scenario, what it tests (shown in the report)
-//   requires = ["solver.edmd", ...]   capabilities the simulator must have (capabilities.hpp)
+//   requires = ["solver.edmd", ...]   capabilities the simulator must have (simulator.hpp)
 //
 //   [validation.tiers.quick]          overrides of run-configuration keys for each tier, written
 //   system.N = 1000                   as TOML (dotted keys or sub-tables); a scenario runs in

@@ -12,6 +12,29 @@
 
 namespace haff::validation {
 
+namespace capability {
+
+std::string thermostat(std::string_view name) {
+  return "thermostat." + std::string(name);
+}
+
+std::set<std::string> thermostats() {
+  std::set<std::string> out;
+  md::for_each_type<md::Thermostats<3>>([&]<std::size_t, class T>() {
+    if (T::has_global_actions || T::has_particle_events) out.insert(thermostat(T::name));
+  });
+  return out;
+}
+
+std::set<std::string> all() {
+  auto out = thermostats();
+  out.insert(edmd);
+  out.insert(dsmc);
+  return out;
+}
+
+}  // namespace capability
+
 std::vector<std::string> Simulator::missing(const std::vector<std::string>& required) const {
   std::vector<std::string> out;
   for (const auto& r : required)
@@ -26,7 +49,7 @@ Simulator solver_simulator(EnsembleProgressReport progress) {
       "the solver system.solver names, ensembles through the run driver (md/run/ensemble.hpp): event-driven "
       "molecular dynamics of inelastic hard spheres/disks (md/edmd/engine.hpp) or DSMC of the homogeneous "
       "Boltzmann-Enskog equation (md/dsmc/)";
-  s.capabilities = {capability::edmd, capability::dsmc, capability::white_noise, capability::white_noise_poisson};
+  s.capabilities = capability::all();
   s.simulate = [progress](const md::config::RunConfig& c) {
     md::run::RunOptions options;
     options.progress = progress;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "md/config/config.hpp"
@@ -23,10 +24,15 @@ using Simulate = std::function<md::io::EnsembleResults(const md::config::RunConf
 
 // Capability names used in scenarios' `requires`.
 namespace capability {
-inline constexpr const char* edmd = "solver.edmd";                    // the event-driven engine and its ensemble runner
-inline constexpr const char* dsmc = "solver.dsmc";                    // the DSMC solver (md/dsmc/)
-inline constexpr const char* white_noise = "thermostat.white_noise";  // kicks at t = k dt
-inline constexpr const char* white_noise_poisson = "thermostat.white_noise_poisson";
+inline constexpr const char* edmd = "solver.edmd";  // the event-driven engine and its ensemble runner
+inline constexpr const char* dsmc = "solver.dsmc";  // the DSMC solver (md/dsmc/)
+// "thermostat.<name>" of a thermostat of md/thermostats/thermostat_list.hpp, by its `name`.
+std::string thermostat(std::string_view name);
+// thermostat(name) of every thermostat of the list that acts (all but free cooling's, which
+// every simulator has).
+std::set<std::string> thermostats();
+// Both solvers and thermostats(): what this build's solvers, and results they stored, have.
+std::set<std::string> all();
 }  // namespace capability
 
 struct Simulator {

@@ -347,6 +347,18 @@ md::io::EnsembleResults synthesise(const md::config::RunConfig& c, const Synthet
   return results;
 }
 
+double* synthetic_bias(SyntheticOptions& options, std::string_view name) {
+  for (const auto& b : synthetic_biases)
+    if (name == b.name) return &(options.*b.member);
+  return nullptr;
+}
+
+std::string synthetic_bias_names() {
+  std::string out;
+  for (const auto& b : synthetic_biases) out += (out.empty() ? "" : ", ") + std::string(b.name);
+  return out;
+}
+
 Simulator synthetic_simulator(SyntheticOptions options) {
   Simulator s;
   s.name = "synthetic";
@@ -355,7 +367,8 @@ Simulator synthetic_simulator(SyntheticOptions options) {
       "values drawn around the kinetic-theory predictions with N-particle noise (validation/synthetic.hpp): a "
       "self-test "
       "of the harness, not a simulation";
-  s.capabilities = {capability::edmd, capability::white_noise, capability::white_noise_poisson};
+  s.capabilities = capability::thermostats();
+  s.capabilities.insert(capability::edmd);
   s.simulate = [options](const md::config::RunConfig& c) { return synthesise(c, options); };
   return s;
 }

@@ -11,7 +11,10 @@
 //
 // These numbers are not simulations: a report made from them says so on every page.
 
+#include <array>
 #include <cstdint>
+#include <string>
+#include <string_view>
 
 #include "md/config/config.hpp"
 #include "md/io/results.hpp"
@@ -33,10 +36,28 @@ struct SyntheticOptions {
   bool clustering = true;  // grow a shear flow in boxes above the critical length
 };
 
+// The biases by name, as `haff validate --synthetic-bias NAME=VALUE` and
+// haff.validate(synthetic_bias={NAME: VALUE}) take them.
+struct SyntheticBias {
+  const char* name;
+  double SyntheticOptions::*member;
+};
+inline constexpr std::array<SyntheticBias, 6> synthetic_biases{
+    {{"cooling_rate", &SyntheticOptions::cooling_rate_bias},
+     {"vacf_rate", &SyntheticOptions::vacf_rate_bias},
+     {"collision_rate", &SyntheticOptions::collision_rate_bias},
+     {"pressure", &SyntheticOptions::pressure_bias},
+     {"a2", &SyntheticOptions::a2_bias},
+     {"temperature", &SyntheticOptions::temperature_bias}}};
+// The bias of `options` named `name`, or nullptr when there is none.
+double* synthetic_bias(SyntheticOptions& options, std::string_view name);
+// The names, "cooling_rate, vacf_rate, ...", for messages.
+std::string synthetic_bias_names();
+
 md::io::EnsembleResults synthesise(const md::config::RunConfig& config, const SyntheticOptions& options = {});
 
-// A simulator that synthesises, with every capability whose configuration keys exist
-// (solver.edmd, the white-noise thermostats); marked synthetic.
+// A simulator that synthesises, with the capabilities it can draw for (solver.edmd and every
+// thermostat, capability::thermostats()); marked synthetic.
 Simulator synthetic_simulator(SyntheticOptions options = {});
 
 }  // namespace haff::validation

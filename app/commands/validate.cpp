@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +13,7 @@
 #include "app/commands/commands.hpp"
 #include "md/config/serialise.hpp"
 #include "md/run/ensemble.hpp"
+#include "validation/checks/check_kind.hpp"
 #include "validation/reference.hpp"
 #include "validation/report.hpp"
 #include "validation/scenario.hpp"
@@ -48,6 +48,7 @@ struct ValidateCli {
   std::string compare;
   bool allow_synthetic_reference = false;
   std::vector<std::string> synthetic_bias;
+  bool check_reference = false;
 };
 
 // Exit statuses: 0 no check failed, 1 a check (or regression) failed, 2 the harness could not run.
@@ -55,9 +56,7 @@ constexpr int failed_checks = 1;
 constexpr int harness_error = 2;
 
 v::Simulator choose_simulator(const ValidateCli& cli) {
-  if (!cli.results.empty())
-    return v::stored_results_simulator(cli.results, {v::capability::edmd, v::capability::dsmc,
-                                                     v::capability::white_noise, v::capability::white_noise_poisson});
+  if (!cli.results.empty()) return v::stored_results_simulator(cli.results, v::capability::all());
   if (cli.simulator == "haff" || cli.simulator == "edmd") {  // edmd: the old name
     if (cli.quiet) return v::solver_simulator();
     // A scenario's ensemble can run for minutes: its progress, as haff run shows it.
@@ -69,21 +68,12 @@ v::Simulator choose_simulator(const ValidateCli& cli) {
   }
   if (cli.simulator == "synthetic") {
     v::SyntheticOptions o;
-    const std::map<std::string, double*> biases{{"cooling_rate", &o.cooling_rate_bias},
-                                                {"vacf_rate", &o.vacf_rate_bias},
-                                                {"collision_rate", &o.collision_rate_bias},
-                                                {"pressure", &o.pressure_bias},
-                                                {"a2", &o.a2_bias},
-                                                {"temperature", &o.temperature_bias}};
     for (const auto& b : cli.synthetic_bias) {
       const auto eq = b.find('=');
-      const auto it = biases.find(b.substr(0, eq));
-      if (eq == std::string::npos || it == biases.end())
-        throw std::invalid_argument(
-            "--synthetic-bias " + b +
-            ": use NAME=VALUE with NAME one of cooling_rate, vacf_rate, collision_rate, pressure, a2, "
-            "temperature");
-      *it->second = std::stod(b.substr(eq + 1));
+      if (eq == std::string::npos || !v::synthetic_bias(o, b.substr(0, eq)))
+        throw std::invalid_argument("--synthetic-bias " + b + ": use NAME=VALUE with NAME one of " +
+                                    v::synthetic_bias_names());
+      *v::synthetic_bias(o, b.substr(0, eq)) = std::stod(b.substr(eq + 1));
     }
     return v::synthetic_simulator(o);
   }
@@ -139,6 +129,10 @@ void print_list(const std::vector<v::Scenario>& scenarios, v::Tier tier, const v
 }
 
 int validate_command(const ValidateCli& cli) {
+  if (cli.check_reference) {
+    std::cout << v::check_reference_markdown();
+    return 0;
+  }
   const v::Tier tier = v::parse_tier(cli.tier);
   if (!cli.compare.empty()) {
     // Compare a summary written earlier with a reference, without running anything.
@@ -275,8 +269,8 @@ void register_validate(CLI::App& app) {
                   "the harness, marked as such in the report)")
       ->capture_default_str();
   cmd->add_option("--synthetic-bias", cli->synthetic_bias,
-                  "With --simulator synthetic: inject a systematic error NAME=VALUE (cooling_rate, vacf_rate, "
-                  "collision_rate, pressure, a2, temperature) to see the harness fail");
+                  "With --simulator synthetic: inject a systematic error NAME=VALUE (" + v::synthetic_bias_names() +
+                      ") to see the harness fail");
   cmd->add_option("--results", cli->results, "Evaluate stored H5MD results from this directory instead of simulating");
   cmd->add_flag("--save-results", cli->save_results, "Write every scenario's results as H5MD to <report>/results");
   cmd->add_option("--threads", cli->threads,
@@ -287,6 +281,8 @@ void register_validate(CLI::App& app) {
   cmd->add_flag("--no-plots", cli->no_plots, "Do not draw figures (no matplotlib)");
   cmd->add_option("--figure-formats", cli->figure_formats, "Formats the figures are written in (png, pdf, svg)")
       ->capture_default_str();
+  cmd->add_flag("--check-reference", cli->check_reference,
+                "Print the reference table of the check kinds (docs/validation.md) and exit");
   cmd->add_flag("--list", cli->list, "List the tier's scenarios, sizes and estimated collisions, and exit");
   cmd->add_flag("-q,--quiet", cli->quiet, "No progress lines on stderr");
   cmd->add_option("--write-configs", cli->write_configs,

@@ -25,18 +25,10 @@ v::Simulator simulator_named(const std::string& name, const std::map<std::string
     throw std::invalid_argument(name == "haff" ? "synthetic_bias needs simulator=\"synthetic\""
                                                : "simulator " + name + ": use haff or synthetic");
   v::SyntheticOptions o;
-  const std::map<std::string, double*> biases{{"cooling_rate", &o.cooling_rate_bias},
-                                              {"vacf_rate", &o.vacf_rate_bias},
-                                              {"collision_rate", &o.collision_rate_bias},
-                                              {"pressure", &o.pressure_bias},
-                                              {"a2", &o.a2_bias},
-                                              {"temperature", &o.temperature_bias}};
   for (const auto& [key, value] : bias) {
-    const auto it = biases.find(key);
-    if (it == biases.end())
-      throw std::invalid_argument("synthetic_bias " + key +
-                                  ": use cooling_rate, vacf_rate, collision_rate, pressure, a2 or temperature");
-    *it->second = value;
+    double* b = v::synthetic_bias(o, key);
+    if (!b) throw std::invalid_argument("synthetic_bias " + key + ": use one of " + v::synthetic_bias_names());
+    *b = value;
   }
   return v::synthetic_simulator(o);
 }

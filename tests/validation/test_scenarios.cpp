@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
+#include <sstream>
+#include <string>
 
 #include "md/config/config.hpp"
 #include "validation/checks/check_kind.hpp"
 #include "validation/scenario.hpp"
 #include "validation/simulator.hpp"
 #include "validation/suite.hpp"
+#include "validation/synthetic.hpp"
 
 namespace haff::validation {
 namespace {
@@ -25,8 +29,7 @@ bool runs_dsmc(const Scenario& s) {
 TEST(Scenarios, EveryFileLoadsAndItsChecksAreKnown) {
   const auto scenarios = load_scenarios(scenario_dir);
   ASSERT_GE(scenarios.size(), 9u);
-  const std::set<std::string> known{capability::edmd, capability::dsmc, capability::white_noise,
-                                    capability::white_noise_poisson};
+  const std::set<std::string> known = capability::all();
   for (const auto& s : scenarios) {
     SCOPED_TRACE(s.name);
     EXPECT_NO_THROW(validate_check_specs(s));
@@ -40,9 +43,10 @@ TEST(Scenarios, EveryFileLoadsAndItsChecksAreKnown) {
         md::config::Loaded loaded;
         ASSERT_NO_THROW(loaded = s.configuration(v)) << v.name;
         const auto& c = loaded.config;
-        // A heated configuration must say it needs the thermostat.
+        // A heated configuration must say it needs its thermostat.
         if (c.thermostat.kind != md::config::ThermostatKind::named("none")) {
-          EXPECT_NE(std::find(s.requires_.begin(), s.requires_.end(), capability::white_noise), s.requires_.end());
+          EXPECT_NE(std::find(s.requires_.begin(), s.requires_.end(), capability::thermostat(c.thermostat.kind.name())),
+                    s.requires_.end());
         }
         EXPECT_TRUE(c.production.tau_max.has_value());
         EXPECT_EQ(c.system.solver == md::config::Solver::dsmc, runs_dsmc(s)) << "requires solver.dsmc iff DSMC";
@@ -150,6 +154,46 @@ TEST(Scenarios, OverrideValuesAreTomlText) {
   EXPECT_EQ(toml_value_text(*t.get("d")), "3");
   EXPECT_EQ(toml_value_text(*t.get("e")), "true");
   EXPECT_EQ(toml::parse("v = " + toml_value_text(*t.get("f")))["v"].value<double>(), 1e-30);
+}
+
+// Every kind documents what it measures and lists its own parameters once, none of them common.
+TEST(CheckKinds, EveryKindIsDeclaredOnceWithItsDocumentation) {
+  std::set<std::string> kinds;
+  for (const auto& k : check_kinds()) {
+    SCOPED_TRACE(k.kind);
+    EXPECT_TRUE(kinds.insert(k.kind).second) << "declared twice";
+    EXPECT_FALSE(k.observable.empty());
+    EXPECT_FALSE(k.estimator.empty());
+    EXPECT_TRUE(k.run);
+    const std::set<std::string> own(k.parameters.begin(), k.parameters.end());
+    EXPECT_EQ(own.size(), k.parameters.size()) << "a parameter listed twice";
+    for (const auto& p : common_parameters()) EXPECT_FALSE(own.count(p)) << p;
+  }
+}
+
+// docs/validation.md carries the table generated from the kinds' declarations.
+TEST(CheckKinds, DocsValidationCarriesTheCurrentReference) {
+  std::ifstream in(std::string(HAFF_SOURCE_DIR) + "/docs/validation.md");
+  ASSERT_TRUE(in) << "docs/validation.md is missing";
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  EXPECT_NE(buffer.str().find(check_reference_markdown()), std::string::npos)
+      << "docs/validation.md is out of date; paste the output of `build/bin/haff validate --check-reference` in "
+         "place of its table of check kinds";
+}
+
+// The synthetic biases by name, as the command line and the Python module take them.
+TEST(SyntheticBiases, AreFoundByTheirNames) {
+  SyntheticOptions o;
+  for (const auto& b : synthetic_biases) {
+    double* member = synthetic_bias(o, b.name);
+    ASSERT_NE(member, nullptr) << b.name;
+    EXPECT_EQ(member, &(o.*b.member));
+    EXPECT_NE(synthetic_bias_names().find(b.name), std::string::npos);
+  }
+  EXPECT_EQ(synthetic_bias(o, "entropy"), nullptr);
+  *synthetic_bias(o, "vacf_rate") = 0.3;
+  EXPECT_EQ(o.vacf_rate_bias, 0.3);
 }
 
 }  // namespace

@@ -64,7 +64,7 @@ md::io::EnsembleResults steady_results(const md::config::RunConfig& config, cons
 Simulator made_to_order(const Bias& bias) {
   Simulator s;
   s.name = "made to order";
-  s.capabilities = {capability::edmd, capability::white_noise};
+  s.capabilities = {capability::edmd, capability::thermostat("white_noise")};
   s.simulate = [bias](const md::config::RunConfig& config) { return steady_results(config, bias); };
   return s;
 }

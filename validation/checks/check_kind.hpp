@@ -1,8 +1,9 @@
 #pragma once
 // A kind of check: a named comparison a scenario lists in [[validation.checks]] with its
 // parameters. Each kind reads the results of one run, computes the prediction from theory/ and
-// emits one or more Checks (and the figures that show them). Kinds are registered in
-// registry.cpp; docs/validation.md lists them with their parameters.
+// emits one or more Checks (and the figures that show them). Each file of validation/checks/
+// declares its kinds next to their functions (kinds.hpp); docs/validation.md's table of kinds is
+// generated from those declarations.
 //
 // Parameters every kind accepts (applied by the suite after the kind has run):
 //   model_relative = 0.01        a model term of that fraction of |predicted| ...
@@ -76,15 +77,18 @@ using CheckFunction = std::function<void(const CheckContext&, Params&, CheckOutp
 
 struct CheckKind {
   std::string kind;
-  std::string observable;               // for the skipped placeholder and the documentation
-  std::string summary;                  // one line: estimator and prediction
+  std::string observable;               // short, for the placeholder of a check that was skipped
+  std::string estimator;                // for the documentation: what is measured, and how
+  std::string prediction;               // for the documentation: what theory/ predicts (empty: none)
   std::vector<std::string> parameters;  // kind-specific parameter names (the common ones are implied)
+  std::string parameter_notes;          // for the documentation: what some of them may be
   CheckFunction run;
 };
 
 // The parameters every kind accepts.
 const std::vector<std::string>& common_parameters();
 
+// Every kind (registry.cpp, from the lists of validation/checks/kinds.hpp).
 const std::vector<CheckKind>& check_kinds();
 // Throws std::invalid_argument listing the known kinds.
 const CheckKind& find_check_kind(std::string_view kind);
@@ -92,6 +96,11 @@ const CheckKind& find_check_kind(std::string_view kind);
 // Checks every [[validation.checks]] entry of a scenario: a known kind and only parameters that
 // kind (or every kind) accepts. Throws ScenarioError naming the file, the check and the key.
 void validate_check_specs(const Scenario& scenario);
+
+// The generated table of docs/validation.md (`haff validate --check-reference`), starting with the
+// marker line check_reference_marker().
+std::string check_reference_markdown();
+const char* check_reference_marker();
 
 // Runs one check spec on results: the kind, then the common parameters (declared model terms,
 // deviation). A failure to evaluate (missing series, bad parameter) becomes a failed check whose

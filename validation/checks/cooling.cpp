@@ -137,4 +137,24 @@ void haff_rate_t(const CheckContext& ctx, Params& p, CheckOutput& out) {
   out.checks.push_back(std::move(c));
 }
 
+// The kinds of this file, in the order of the reference (docs/validation.md, `haff validate --check-reference`).
+std::vector<CheckKind> cooling_kinds() {
+  return {
+      {.kind = "haff_rate_tau",
+       .observable = "d ln T/d tau",
+       .estimator = "per-realisation LS slope of ln T against tau",
+       .prediction = "−eps_tau/d (hard spheres), −eps/(2d) (`model_kind = \"maxwell\"`)",
+       .parameters = {"tau_from", "tau_to", "model_kind", "approximation", "model"},
+       .parameter_notes = "",
+       .run = haff_rate_tau},
+      {.kind = "haff_rate_t",
+       .observable = "d T^(-1/2)/dt",
+       .estimator = "per-realisation WLS slope of T^−1/2 against its own t",
+       .prediction = "Haff's c/2 = (eps/2d)(1 + 3a2/16) omega_1",
+       .parameters = {"tau_from", "tau_to", "approximation", "model"},
+       .parameter_notes = "",
+       .run = haff_rate_t},
+  };
+}
+
 }  // namespace haff::validation::checks

@@ -264,4 +264,45 @@ void velocity_distribution(const CheckContext& ctx, Params& p, CheckOutput& out)
   out.checks.push_back(std::move(c));
 }
 
+// The kinds of this file, in the order of the reference (docs/validation.md, `haff validate --check-reference`).
+std::vector<CheckKind> equilibrium_kinds() {
+  return {
+      {.kind = "energy_conservation",
+       .observable = "max |T(tau)/T(0) - 1|",
+       .estimator = "max |T(tau)/T(0) − 1| over samples and realisations (exact)",
+       .prediction = "0 (r = 1; viscoelastic spheres only at `production.viscoelastic_b = 0`)",
+       .parameters = {},
+       .parameter_notes = "",
+       .run = energy_conservation},
+      {.kind = "collision_frequency",
+       .observable = "omega/sqrt(T)",
+       .estimator = "per realisation (tau_b − tau_a)/(t_b − t_a) over the window, over its mean sqrt(T)",
+       .prediction = "Enskog omega_1 (1 − a2/16), chi of Carnahan–Starling/Henderson",
+       .parameters = {"tau_from", "tau_to", "state", "approximation", "model"},
+       .parameter_notes = "",
+       .run = collision_frequency},
+      {.kind = "pressure",
+       .observable = "Z = p/(n T)",
+       .estimator = "time-weighted mean of the pressure observer's interval Z = p/(n⟨T⟩)",
+       .prediction = "1 + 2^(d−2)(1 + r) phi chi",
+       .parameters = {"tau_from", "tau_to"},
+       .parameter_notes = "",
+       .run = pressure},
+      {.kind = "a2",
+       .observable = "a2",
+       .estimator = "time average of a2",
+       .prediction = "elastic: −2/(d(N−1) + 2) (exact, finite N); HCS or white-noise a2",
+       .parameters = {"tau_from", "tau_to", "state", "approximation", "model"},
+       .parameter_notes = "",
+       .run = a2},
+      {.kind = "velocity_distribution",
+       .observable = "chi^2/dof of the component histogram",
+       .estimator = "Pearson chi²/dof of the pooled component histogram (chi-squared)",
+       .prediction = "exact finite-N Maxwell–Boltzmann marginal, c²/n ~ Beta(1/2, (n−1)/2)",
+       .parameters = {"tau_from", "tau_to", "min_expected", "min_separation"},
+       .parameter_notes = "",
+       .run = velocity_distribution},
+  };
+}
+
 }  // namespace haff::validation::checks

@@ -101,4 +101,24 @@ void temperature_curve(const CheckContext& ctx, Params& p, CheckOutput& out) {
   out.figures.push_back(std::move(f));
 }
 
+// The kinds of this file, in the order of the reference (docs/validation.md, `haff validate --check-reference`).
+std::vector<CheckKind> heated_kinds() {
+  return {
+      {.kind = "steady_temperature",
+       .observable = "Ts",
+       .estimator = "time average of T after `tau_from`",
+       .prediction = "Ts of H = zeta(Ts) Ts (GSL Brent)",
+       .parameters = {"tau_from", "tau_to", "approximation", "model"},
+       .parameter_notes = "`model` offers `finite_n` too",
+       .run = steady_temperature},
+      {.kind = "temperature_history",
+       .observable = "T(tau)",
+       .estimator = "ensemble mean T at each of `taus` (one check each)",
+       .prediction = "the temperature ODE (CVODE), a2 relaxing from 0 (`a2 = \"ode\"`)",
+       .parameters = {"taus", "a2", "approximation", "model"},
+       .parameter_notes = "",
+       .run = temperature_curve},
+  };
+}
+
 }  // namespace haff::validation::checks

@@ -224,4 +224,25 @@ void haff_breakdown(const CheckContext& ctx, Params& p, CheckOutput& out) {
   out.figures.push_back(std::move(f));
 }
 
+// The kinds of this file, in the order of the reference (docs/validation.md, `haff validate --check-reference`).
+std::vector<CheckKind> instability_kinds() {
+  return {
+      {.kind = "box_stability",
+       .observable = "linear stability of the box",
+       .estimator = "precondition: the box is (un)stable by theory/stability; a note, or a failed check if not",
+       .prediction = "",
+       .parameters = {"expect", "approximation"},
+       .parameter_notes = "",
+       .run = box_stability},
+      {.kind = "haff_breakdown",
+       .observable = "departure from Haff's law",
+       .estimator = "deviations: onset tau (first of 3 samples with the mean excess T/T_base − 1 above `k_onset` "
+                    "errors), final excess, growth rate (1/2) d ln(excess)/d tau (jackknife)",
+       .prediction = "the box's shear growth rate per collision (linear hydrodynamics)",
+       .parameters = {"baseline", "early_from", "early_to", "k_onset", "approximation", "growth_max_excess"},
+       .parameter_notes = "`baseline`: `early_fit` or `theory`",
+       .run = haff_breakdown},
+  };
+}
+
 }  // namespace haff::validation::checks

@@ -1,137 +1,18 @@
-// Every check kind a scenario can name, with its parameters.
+// Every check kind a scenario can name: the lists of the files of validation/checks/, in the
+// order of the reference table of docs/validation.md.
 #include "validation/checks/kinds.hpp"
 
 namespace haff::validation {
 
 const std::vector<CheckKind>& check_kinds() {
-  using namespace checks;
-  static const std::vector<CheckKind> kinds{
-      {"energy_conservation",
-       "max |T(tau)/T(0) - 1|",
-       "largest relative change of T in an elastic run; predicted 0",
-       {},
-       energy_conservation},
-      {"collision_frequency",
-       "omega/sqrt(T)",
-       "per-realisation collisions per particle per unit time over a window, over its mean sqrt(T); Enskog omega_1 (1 "
-       "- a2/16)",
-       {"tau_from", "tau_to", "state", "approximation", "model"},
-       collision_frequency},
-      {"pressure",
-       "Z = p/(n T)",
-       "time-weighted average of the pressure observer's Z; Enskog equation of state",
-       {"tau_from", "tau_to"},
-       pressure},
-      {"a2",
-       "a2",
-       "time average of the fourth cumulant; microcanonical -2/(d(N-1)+2), HCS or white-noise a2",
-       {"tau_from", "tau_to", "state", "approximation", "model"},
-       a2},
-      {"velocity_distribution",
-       "chi^2/dof of the component histogram",
-       "Pearson chi^2 of pooled counts against the exact finite-N Maxwell-Boltzmann marginal",
-       {"tau_from", "tau_to", "min_expected", "min_separation"},
-       velocity_distribution},
-      {"haff_rate_tau",
-       "d ln T/d tau",
-       "per-realisation WLS slope of ln T; -eps_tau/d (hard spheres) or -eps/(2d) (Maxwell model)",
-       {"tau_from", "tau_to", "model_kind", "approximation", "model"},
-       haff_rate_tau},
-      {"viscoelastic_cooling_exponent",
-       "d ln T / d ln t",
-       "per-realisation slope of ln T against ln t in a tau window; the same fit to the viscoelastic moment "
-       "equations (CVODE)",
-       {"tau_from", "tau_to"},
-       viscoelastic_cooling_exponent},
-      {"viscoelastic_steady_temperature",
-       "Ts",
-       "time average of T in the white-noise steady state of viscoelastic spheres; the fixed point of the moment "
-       "equations",
-       {"tau_from", "tau_to", "model"},
-       viscoelastic_steady_temperature},
-      {"viscoelastic_a2",
-       "a2",
-       "time average of a2 over a tau window; the moment equations' steady a2 (white noise) or mean a2(t) (free "
-       "cooling), plus the finite-N bias",
-       {"tau_from", "tau_to"},
-       viscoelastic_a2},
-      {"rough_temperature_ratio",
-       "T_rot / T_tr",
-       "per-realisation mean of T_rot/T_tr over a tau window; the cooling state's ratio, the white-noise ratio q (1 + "
-       "beta)/(1 + 2q - beta), or 1 at r = beta = 1 (theory/rough_spheres)",
-       {"tau_from", "tau_to"},
-       rough_temperature_ratio},
-      {"rough_cooling_rate",
-       "d ln T_tr / d tau",
-       "per-realisation LS slope of ln T_tr against tau; minus the rough cooling state's rate per collision",
-       {"tau_from", "tau_to"},
-       rough_cooling_rate},
-      {"rough_energy_conservation",
-       "max |E(tau)/E(0) - 1|",
-       "largest relative change of the translational plus rotational energy at r = beta = 1; predicted 0",
-       {},
-       rough_energy_conservation},
-      {"haff_rate_t",
-       "d T^(-1/2)/dt",
-       "per-realisation WLS slope of T^(-1/2) against t; Haff's c/2",
-       {"tau_from", "tau_to", "approximation", "model"},
-       haff_rate_t},
-      {"vacf_initial_rate",
-       "initial decay rate of Cbar",
-       "per-realisation quadratic fit of ln Cbar at small lags; zeta/((1 - r) omega) (modified closure), per collision "
-       "or per unit time",
-       {"lag_to", "min_cbar", "tau_w_from", "tau_w_to", "per_waiting_time", "clock", "closure", "state",
-        "approximation", "a2", "model_kind", "model"},
-       vacf_initial_rate},
-      {"vacf_mean_rate",
-       "mean decay rate of Cbar",
-       "per-realisation WLS line through ln Cbar over a lag window; gamma of a closure",
-       {"lag_from", "lag_to", "min_cbar", "tau_w_from", "tau_w_to", "closure", "state", "approximation", "a2",
-        "model_kind", "model"},
-       vacf_mean_rate},
-      {"vacf_time_translation",
-       "Cbar(last tau_w) - Cbar(first tau_w)",
-       "per-realisation mean difference over a lag window; 0 in a steady state",
-       {"lag_from", "lag_to", "tau_w_from", "tau_w_to"},
-       vacf_time_translation},
-      {"vacf_identity",
-       "x in Cbar = (T/T_w)^x",
-       "per-realisation ratio of the decay rate of ln Cbar to the cooling rate of ln T; 1/(1 - r) for the initial "
-       "slope",
-       {"fit", "lag_from", "lag_to", "min_cbar", "tau_w_from", "tau_w_to", "tau_from", "tau_to", "closure", "state",
-        "approximation", "a2", "model_kind", "model"},
-       vacf_identity},
-      {"steady_temperature",
-       "Ts",
-       "time average of T in the steady state; the energy balance H = zeta(Ts) Ts",
-       {"tau_from", "tau_to", "approximation", "model"},
-       steady_temperature},
-      {"temperature_history",
-       "T(tau)",
-       "ensemble mean T at chosen tau; the temperature ODE (CVODE)",
-       {"taus", "a2", "approximation", "model"},
-       temperature_curve},
-      {"box_stability",
-       "linear stability of the box",
-       "precondition from theory/stability: the box is (un)stable",
-       {"expect", "approximation"},
-       box_stability},
-      {"haff_breakdown",
-       "departure from Haff's law",
-       "onset, final excess and growth rate of T/T_base - 1 (deviations), next to the shear growth rate",
-       {"baseline", "early_from", "early_to", "k_onset", "approximation", "growth_max_excess"},
-       haff_breakdown},
-      {"velocity_structure",
-       "S, m S_par/T or m S_perp/T per |k| shell",
-       "time average per shell over a tau window; linear fluctuating hydrodynamics of the heated gas (1 when elastic)",
-       {"quantity", "shells", "tau_from", "tau_to", "approximation"},
-       velocity_structure},
-      {"cooling_structure",
-       "m S_perp/T(tau) per |k| shell in free cooling",
-       "ensemble mean at chosen tau; the shear mode of the cooling state with internal noise",
-       {"shells", "taus", "approximation"},
-       cooling_structure},
-  };
+  static const std::vector<CheckKind> kinds = [] {
+    using namespace checks;
+    std::vector<CheckKind> all;
+    for (auto family : {equilibrium_kinds, cooling_kinds, viscoelastic_kinds, rough_kinds, vacf_kinds, heated_kinds,
+                        instability_kinds, structure_kinds})
+      for (auto& kind : family()) all.push_back(std::move(kind));
+    return all;
+  }();
   return kinds;
 }
 

@@ -193,4 +193,34 @@ void rough_energy_conservation(const CheckContext& ctx, Params&, CheckOutput& ou
   out.checks.push_back(std::move(k));
 }
 
+// The kinds of this file, in the order of the reference (docs/validation.md, `haff validate --check-reference`).
+std::vector<CheckKind> rough_kinds() {
+  return {
+      {.kind = "rough_temperature_ratio",
+       .observable = "T_rot / T_tr",
+       .estimator = "per-realisation mean of T_rot/T_tr over the samples of a tau window (needs the "
+                    "`rotational_temperature` observable)",
+       .prediction = "the homogeneous cooling state's ratio (free cooling), q(1 + β)/(1 + 2q − β) (white noise on the "
+                     "translations), 1 (r = β = 1); theory/rough_spheres at the Maxwellian level; `production.rule = "
+                     "\"rough\"` only; skipped on synthetic results",
+       .parameters = {"tau_from", "tau_to"},
+       .parameter_notes = "",
+       .run = rough_temperature_ratio},
+      {.kind = "rough_cooling_rate",
+       .observable = "d ln T_tr / d tau",
+       .estimator = "per-realisation LS slope of ln T_tr against tau",
+       .prediction = "minus the rough cooling state's rate per collision (slow eigenvalue of the energy balances)",
+       .parameters = {"tau_from", "tau_to"},
+       .parameter_notes = "",
+       .run = rough_cooling_rate},
+      {.kind = "rough_energy_conservation",
+       .observable = "max |E(tau)/E(0) - 1|",
+       .estimator = "max |E(tau)/E(0) − 1|, E = (d T_tr + d_rot T_rot)/2, over samples and realisations (exact)",
+       .prediction = "0 (r = β = 1, no thermostat)",
+       .parameters = {},
+       .parameter_notes = "",
+       .run = rough_energy_conservation},
+  };
+}
+
 }  // namespace haff::validation::checks

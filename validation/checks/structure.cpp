@@ -160,4 +160,27 @@ void cooling_structure(const CheckContext& ctx, Params& p, CheckOutput& out) {
   }
 }
 
+// The kinds of this file, in the order of the reference (docs/validation.md, `haff validate --check-reference`).
+std::vector<CheckKind> structure_kinds() {
+  return {
+      {.kind = "velocity_structure",
+       .observable = "S, m S_par/T or m S_perp/T per |k| shell",
+       .estimator = "time average over a tau window of m S_perp/T, m S_par/T or S (`quantity`) at chosen shells of "
+                    "`structure_factor` (one check per shell), mean over realisations",
+       .prediction = "linear fluctuating hydrodynamics of the heated gas at the shell's |k| (theory/structure); 1 "
+                     "(velocities) or the second-virial S_eq(k) when elastic",
+       .parameters = {"quantity", "shells", "tau_from", "tau_to", "approximation"},
+       .parameter_notes = "",
+       .run = velocity_structure},
+      {.kind = "cooling_structure",
+       .observable = "m S_perp/T(tau) per |k| shell in free cooling",
+       .estimator = "ensemble mean m S_perp/T at each of `taus` for chosen shells (one check each)",
+       .prediction =
+           "X(tau) of the HCS shear mode with internal noise (theory/structure, eigenvalue from theory/stability)",
+       .parameters = {"shells", "taus", "approximation"},
+       .parameter_notes = "",
+       .run = cooling_structure},
+  };
+}
+
 }  // namespace haff::validation::checks

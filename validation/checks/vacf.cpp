@@ -432,4 +432,43 @@ void vacf_identity(const CheckContext& ctx, Params& p, CheckOutput& out) {
   out.checks.push_back(std::move(c));
 }
 
+// The kinds of this file, in the order of the reference (docs/validation.md, `haff validate --check-reference`).
+std::vector<CheckKind> vacf_kinds() {
+  return {
+      {.kind = "vacf_initial_rate",
+       .observable = "initial decay rate of Cbar",
+       .estimator = "per-realisation −b1 of ln Cbar = b1 lag + b2 lag² on 0 < lag ≤ lag_to, averaged over tau_w (or "
+                    "one check per tau_w); with `clock = \"t\"` times the realisation's dtau/dt at tau_w",
+       .prediction = "zeta/((1 − r) omega), exact initial slope under molecular chaos (modified closure); per unit "
+                     "time times omega(T(tau_w)) of the ODE",
+       .parameters = {"lag_to", "min_cbar", "tau_w_from", "tau_w_to", "per_waiting_time", "clock", "closure", "state",
+                      "approximation", "a2", "model_kind", "model"},
+       .parameter_notes = "`a2`: `state` or `ode`",
+       .run = vacf_initial_rate},
+      {.kind = "vacf_mean_rate",
+       .observable = "mean decay rate of Cbar",
+       .estimator = "per-realisation −slope of the line through ln Cbar on a lag window",
+       .prediction = "gamma of a closure (standard by default); Maxwell model exact",
+       .parameters = {"lag_from", "lag_to", "min_cbar", "tau_w_from", "tau_w_to", "closure", "state", "approximation",
+                      "a2", "model_kind", "model"},
+       .parameter_notes = "`a2`: `state` or `ode`",
+       .run = vacf_mean_rate},
+      {.kind = "vacf_time_translation",
+       .observable = "Cbar(last tau_w) - Cbar(first tau_w)",
+       .estimator = "per-realisation mean over lags of Cbar(last tau_w) − Cbar(first tau_w)",
+       .prediction = "0",
+       .parameters = {"lag_from", "lag_to", "tau_w_from", "tau_w_to"},
+       .parameter_notes = "",
+       .run = vacf_time_translation},
+      {.kind = "vacf_identity",
+       .observable = "x in Cbar = (T/T_w)^x",
+       .estimator = "per-realisation ratio of the decay rate of ln Cbar to −d ln T/d tau",
+       .prediction = "x = 1/(1 − r) (initial slope, any a2); standard closure (1/(1−r))(1 − a2/32)/(1 + 3a2/16)",
+       .parameters = {"fit", "lag_from", "lag_to", "min_cbar", "tau_w_from", "tau_w_to", "tau_from", "tau_to",
+                      "closure", "state", "approximation", "a2", "model_kind", "model"},
+       .parameter_notes = "`fit`: `initial` or `mean`",
+       .run = vacf_identity},
+  };
+}
+
 }  // namespace haff::validation::checks

@@ -233,4 +233,37 @@ void viscoelastic_a2(const CheckContext& ctx, Params& p, CheckOutput& out) {
   out.checks.push_back(std::move(c));
 }
 
+// The kinds of this file, in the order of the reference (docs/validation.md, `haff validate --check-reference`).
+std::vector<CheckKind> viscoelastic_kinds() {
+  return {
+      {.kind = "viscoelastic_cooling_exponent",
+       .observable = "d ln T / d ln t",
+       .estimator = "per-realisation LS slope of ln T against ln t (its own t) over a tau window",
+       .prediction = "the same fit to T(t) of the viscoelastic moment equations (theory/viscoelastic, CVODE, a2 from "
+                     "0), at the ensemble-mean times; free cooling with `production.rule = \"viscoelastic\"` only; "
+                     "skipped on synthetic results",
+       .parameters = {"tau_from", "tau_to"},
+       .parameter_notes = "",
+       .run = viscoelastic_cooling_exponent},
+      {.kind = "viscoelastic_steady_temperature",
+       .observable = "Ts",
+       .estimator = "time average of T over the tau window (white noise)",
+       .prediction = "Ts of the fixed point of the viscoelastic moment equations (both rates vanish; "
+                     "theory/viscoelastic, `viscoelastic_steady_state`); `production.rule = \"viscoelastic\"` with b > "
+                     "0 only; computed term `finite_n` as for `steady_temperature`; skipped on synthetic results",
+       .parameters = {"tau_from", "tau_to", "model"},
+       .parameter_notes = "",
+       .run = viscoelastic_steady_temperature},
+      {.kind = "viscoelastic_a2",
+       .observable = "a2",
+       .estimator = "time average of a2 over the tau window",
+       .prediction = "white noise: the fixed point's a2; free cooling: the mean of a2(t) of the moment equations "
+                     "(CVODE, a2 = 0 at the start of production) at the ensemble-mean times of the window's samples; "
+                     "both plus the snapshot's finite-N bias −2/(d(N−1) + 2); skipped on synthetic results",
+       .parameters = {"tau_from", "tau_to"},
+       .parameter_notes = "",
+       .run = viscoelastic_a2},
+  };
+}
+
 }  // namespace haff::validation::checks
