@@ -107,6 +107,39 @@ TEST(DeclaredKeys, EveryRuleLoadsWithItsExamplesAndNeedsItsRequiredKeys) {
   });
 }
 
+// The example some rule declares for `path`.
+std::string example_of(const std::string& path) {
+  std::string out;
+  for_each_type<Rules<3>>([&]<std::size_t, class Rule>() {
+    if (const ParameterKey* key = declaration<Rule>(path); key && out.empty()) out = key->example;
+  });
+  return out;
+}
+
+// A key refused when unused (a rule's parameter under another rule) is an error naming it and the
+// rule under every rule that does not read it.
+TEST(DeclaredKeys, ParametersGivenToAnotherRuleAreRefused) {
+  int refused = 0;
+  for (const auto& spec : schema()) {
+    if (!spec.refused_when_unused) continue;
+    ++refused;
+    ASSERT_FALSE(example_of(spec.path).empty()) << spec.path;
+    for_each_type<Rules<3>>([&]<std::size_t, class Rule>() {
+      if (declaration<Rule>(spec.path)) return;
+      SCOPED_TRACE(std::string(Rule::name) + ": " + spec.path);
+      std::vector<std::string> sets{std::string("production.rule=\"") + Rule::name + "\"",
+                                    spec.path + "=" + example_of(spec.path)};
+      for (const ParameterKey& key : Rule::keys)
+        if (!key.example.empty()) sets.push_back(std::string(key.path) + "=" + std::string(key.example));
+      const std::string errors = joined(errors_of("[system]\nN = 100\n[production]\ntau_max = 10.0\n", sets));
+      EXPECT_NE(errors.find(spec.path + " does not apply with production.rule = \"" + Rule::name + "\""),
+                std::string::npos)
+          << errors;
+    });
+  }
+  EXPECT_GE(refused, 4);
+}
+
 // An observable that needs spins, positions or the structure options: refused without them,
 // accepted with them; [sampling.structure] has an effect exactly when one needing it is sampled.
 TEST(DeclaredKeys, ObservablesGetWhatTheyNeed) {
