@@ -1,8 +1,7 @@
 // `haff plot snapshot FILE [-o STEM] [--frame K] [--slab W]`: a picture of the gas, drawn by
 // paper/scripts/snapshot.py with Debian's Python (matplotlib): a slab of the particles coloured
 // by speed, and the same slab's coarse-grained density and velocity field, as STEM.png and
-// STEM.pdf. The script's path defaults to this source tree's (as haff validate's plotting
-// script does).
+// STEM.pdf. The script is the one installed with haff (share/haff/scripts, app/commands/share_dir.hpp).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +14,9 @@
 #include <fmt/format.h>
 
 #include "app/commands/commands.hpp"
+#include "app/commands/share_dir.hpp"
+#include "md/io/file_guard.hpp"
+#include "md/io/h5.hpp"
 
 namespace haff::app {
 
@@ -36,12 +38,31 @@ int run_program(const std::vector<std::string>& argv) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+// Throws io::Error unless `path` is a regular file, an HDF5 result file with particle snapshots
+// (/particles/all), of which `frame` (negative: from the end) is one. Reads no particle data.
+void check_snapshot_input(const std::filesystem::path& path, int frame) {
+  const auto file = md::io::h5::File::open(path);
+  const auto root = file.root();
+  if (!root.exists("parameters/config_toml"))
+    throw md::io::Error(fmt::format("{} is not a haff result file (no /parameters/config_toml)", path.string()));
+  if (!root.is_dataset("particles/all/position/value"))
+    throw md::io::Error(fmt::format(
+        "{} holds no particle snapshots (the run had output.snapshots = []); set output.snapshots and run again",
+        path.string()));
+  const auto shape = root.open_dataset("particles/all/position/value").shape();
+  const auto frames = static_cast<long long>(shape.empty() ? 0 : shape.front());
+  if (frames == 0 || frame >= frames || frame < -frames)
+    throw md::io::Error(
+        fmt::format("{}: --frame {} is out of range: the file holds {} snapshot{} (0 to {}, or -1 "
+                    "for the last)",
+                    path.string(), frame, frames, frames == 1 ? "" : "s", frames - 1));
+}
+
 }  // namespace
 
 void register_plot(CLI::App& app) {
   struct Options {
-    std::string input, output, python = "/usr/bin/python3",
-                               script = std::string(HAFF_SOURCE_DIR) + "/paper/scripts/snapshot.py";
+    std::string input, output, python = "/usr/bin/python3", script = share_path("scripts/snapshot.py");
     int frame = -1;
     double slab = 0.0;
   };
@@ -64,6 +85,19 @@ void register_plot(CLI::App& app) {
         std::cerr << fmt::format("haff plot snapshot: {} {}: no such file\n", what, path);
         throw CLI::RuntimeError(1);
       }
+    // What the drawing script would stumble on is said here, as the other commands say it.
+    try {
+      check_snapshot_input(opts->input, opts->frame);
+      std::filesystem::path stem = opts->output;
+      if (stem.empty()) {
+        stem = opts->input;
+        stem = stem.parent_path() / (stem.stem().string() + "_snapshot");
+      }
+      for (const char* extension : {".png", ".pdf"}) md::io::check_file_path(stem.string() + extension, "-o/--output");
+    } catch (const md::io::Error& e) {
+      std::cerr << "haff plot snapshot: " << e.what() << '\n';
+      throw CLI::RuntimeError(1);
+    }
     std::vector<std::string> argv{opts->python, opts->script, opts->input, "--frame", std::to_string(opts->frame)};
     if (!opts->output.empty()) argv.insert(argv.end(), {"-o", opts->output});
     if (opts->slab > 0.0) argv.insert(argv.end(), {"--slab", fmt::format("{}", opts->slab)});

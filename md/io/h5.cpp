@@ -1,11 +1,18 @@
 #include "md/io/h5.hpp"
 
+#include <sys/resource.h>
+#include <sys/statvfs.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <functional>
 #include <utility>
 
 #include <fmt/format.h>
+
+#include "md/io/file_guard.hpp"
+#include "md/io/system_error.hpp"
 
 namespace haff::md::io::h5 {
 
@@ -42,7 +49,11 @@ std::string reason() {
     const auto end = m.find('\'', at + tag.size());
     const std::string cause =
         m.substr(at + tag.size(), end == std::string::npos ? std::string::npos : end - at - tag.size());
-    if (!cause.empty()) return cause + " (" + messages.front() + ")";
+    if (!cause.empty()) {
+      // A file size limit (ulimit -f) shows as "File too large": its value says what to change.
+      const std::string note = cause == "File too large" ? file_size_limit_note() : std::string();
+      return cause + note + " (" + messages.front() + ")";
+    }
   }
   if (messages.size() == 1 || messages.front() == messages.back()) return messages.front();
   return messages.front() + " (" + messages.back() + ")";
@@ -108,6 +119,47 @@ std::size_t element_count(const std::vector<hsize_t>& shape) {
   std::size_t n = 1;
   for (hsize_t s : shape) n *= static_cast<std::size_t>(s);
   return n;
+}
+
+// Chunk dimensions for `dims` of elements of `element_size` bytes: at most about 1 MiB per chunk,
+// whole rows (of the trailing dimensions) when a row fits, else part of one row; never more rows
+// than `max_rows` (a dataset's rows, or the rows a series expects), nor a zero dimension.
+std::vector<hsize_t> chunk_shape(const std::vector<hsize_t>& dims, std::size_t element_size, hsize_t max_rows) {
+  const std::size_t target = (std::size_t{1} << 20) / element_size;
+  std::vector<hsize_t> chunk = dims;
+  std::size_t row = 1;
+  for (std::size_t i = 1; i < dims.size(); ++i) row *= static_cast<std::size_t>(std::max<hsize_t>(1, dims[i]));
+  chunk[0] = static_cast<hsize_t>(std::max<std::size_t>(1, target / row));
+  if (max_rows > 0) chunk[0] = std::min(chunk[0], max_rows);
+  if (row > target && chunk.size() > 1) {
+    std::size_t rest = 1;
+    for (std::size_t i = 2; i < chunk.size(); ++i) rest *= static_cast<std::size_t>(std::max<hsize_t>(1, chunk[i]));
+    chunk[1] = static_cast<hsize_t>(std::max<std::size_t>(1, target / rest));
+  }
+  for (std::size_t i = 1; i < chunk.size(); ++i) chunk[i] = std::max<hsize_t>(1, std::min(chunk[i], dims[i]));
+  return chunk;
+}
+
+// Byte shuffle then deflate: the shuffle groups the bytes of equal significance of neighbouring
+// numbers, which is what lets deflate find repetition in doubles.
+void set_compression(hid_t dcpl, const std::string& what) {
+  check_status(H5Pset_shuffle(dcpl), [&] { return "cannot set the shuffle filter of " + what; });
+  check_status(H5Pset_deflate(dcpl, deflate_level), [&] { return "cannot set the deflate filter of " + what; });
+}
+
+bool has_filter(hid_t dataset, H5Z_filter_t wanted) {
+  Handle dcpl(H5Dget_create_plist(dataset), H5Pclose);
+  if (!dcpl) return false;
+  const int filters = H5Pget_nfilters(dcpl.get());
+  for (int k = 0; k < filters; ++k) {
+    unsigned flags = 0;
+    std::size_t elements = 0;
+    unsigned filter_config = 0;
+    if (H5Pget_filter2(dcpl.get(), static_cast<unsigned>(k), &flags, &elements, nullptr, 0, nullptr, &filter_config) ==
+        wanted)
+      return true;
+  }
+  return false;
 }
 
 std::vector<hsize_t> space_shape(hid_t space) {
@@ -382,18 +434,12 @@ bool Dataset::holds() const {
 
 bool Dataset::has_checksum() const {
   quiet();
-  Handle dcpl(H5Dget_create_plist(id()), H5Pclose);
-  if (!dcpl) return false;
-  const int filters = H5Pget_nfilters(dcpl.get());
-  for (int k = 0; k < filters; ++k) {
-    unsigned flags = 0;
-    std::size_t elements = 0;
-    unsigned filter_config = 0;
-    if (H5Pget_filter2(dcpl.get(), static_cast<unsigned>(k), &flags, &elements, nullptr, 0, nullptr, &filter_config) ==
-        H5Z_FILTER_FLETCHER32)
-      return true;
-  }
-  return false;
+  return has_filter(id(), H5Z_FILTER_FLETCHER32);
+}
+
+bool Dataset::is_compressed() const {
+  quiet();
+  return has_filter(id(), H5Z_FILTER_DEFLATE);
 }
 
 template <Element T>
@@ -542,10 +588,16 @@ Dataset Group::write(std::string_view path, std::span<const T> values, const std
                             values.size(), element_count(shape)));
   Handle space = dataspace(shape);
   Handle lcpl = intermediate_lcpl();
-  Dataset ds(
-      Handle(check(H5Dcreate2(id(), p.c_str(), file_type<T>(), space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
-                   [&] { return fmt::format("cannot create dataset {} in {}", p, describe()); }),
-             H5Dclose));
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if (!shape.empty() && values.size() * sizeof(T) > compress_above_bytes) {
+    const auto chunk = chunk_shape(shape, sizeof(T), shape[0]);
+    check_status(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()),
+                 [&] { return "cannot set the chunking of " + p; });
+    set_compression(dcpl.get(), p);
+  }
+  Dataset ds(Handle(check(H5Dcreate2(id(), p.c_str(), file_type<T>(), space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
+                          [&] { return fmt::format("cannot create dataset {} in {}", p, describe()); }),
+                    H5Dclose));
   ds.write<T>(values);
   return ds;
 }
@@ -606,30 +658,22 @@ Dataset Group::write_strings(std::string_view path, const std::vector<std::strin
 }
 
 template <Element T>
-Dataset Group::create_series(std::string_view path, const std::vector<hsize_t>& row_shape, hsize_t chunk_rows) const {
+Dataset Group::create_series(std::string_view path, const std::vector<hsize_t>& row_shape, hsize_t expected_rows,
+                             bool compress) const {
   quiet();
   const std::string p(path);
   std::vector<hsize_t> dims{0}, max_dims{H5S_UNLIMITED};
   dims.insert(dims.end(), row_shape.begin(), row_shape.end());
   max_dims.insert(max_dims.end(), row_shape.begin(), row_shape.end());
-  // About 1 MiB per chunk: whole rows when a row is small, part of one row when it is large
-  // (a snapshot of 5e5 particles is 12 MB per row).
-  constexpr std::size_t target = (1u << 20) / sizeof(T);
-  std::vector<hsize_t> chunk = dims;
-  const std::size_t row = std::max<std::size_t>(1, element_count(row_shape));
-  chunk[0] = chunk_rows ? chunk_rows : static_cast<hsize_t>(std::clamp<std::size_t>(target / row, 1, 4096));
-  if (row > target && chunk.size() > 1) {
-    std::size_t rest = 1;
-    for (std::size_t i = 2; i < chunk.size(); ++i) rest *= static_cast<std::size_t>(chunk[i]);
-    chunk[1] = static_cast<hsize_t>(std::max<std::size_t>(1, target / std::max<std::size_t>(1, rest)));
-  }
-  for (std::size_t i = 1; i < chunk.size(); ++i) chunk[i] = std::max<hsize_t>(1, std::min(chunk[i], dims[i]));
+  // Without a known length, up to 4096 rows per chunk (a series of scalars grows in 32 kB steps).
+  const auto chunk = chunk_shape(dims, sizeof(T), expected_rows > 0 ? expected_rows : 4096);
   Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()),
                      [] { return std::string("cannot make an extendible dataspace"); }),
                H5Sclose);
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
   check_status(H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()),
                [&] { return "cannot set the chunking of " + p; });
+  if (compress) set_compression(dcpl.get(), p);
   Handle lcpl = intermediate_lcpl();
   return Dataset(
       Handle(check(H5Dcreate2(id(), p.c_str(), file_type<T>(), space.get(), lcpl.get(), dcpl.get(), H5P_DEFAULT),
@@ -654,9 +698,57 @@ void Group::hard_link(std::string_view target, std::string_view link_path) const
                [&] { return fmt::format("cannot link {} to {} in {}", l, t, describe()); });
 }
 
+namespace {
+
+// Bytes of raw data stored under the object `path` of `location` (every dataset below it).
+double storage_below(hid_t location, const std::string& path) {
+  double bytes = 0.0;
+  const auto visit = [](hid_t object, const char* name, const H5O_info_t* info, void* total) -> herr_t {
+    if (info->type != H5O_TYPE_DATASET) return 0;
+    const hid_t ds = H5Dopen2(object, name, H5P_DEFAULT);
+    if (ds >= 0) {
+      *static_cast<double*>(total) += static_cast<double>(H5Dget_storage_size(ds));
+      H5Dclose(ds);
+    }
+    return 0;
+  };
+  Handle object(H5Oopen(location, path.c_str(), H5P_DEFAULT), H5Oclose);
+  if (!object) return 0.0;
+  H5Ovisit(object.get(), H5_INDEX_NAME, H5_ITER_NATIVE, visit, &bytes);
+  H5Eclear2(H5E_DEFAULT);
+  return bytes;
+}
+
+// HDF5 1.10 crashes (in H5T_close_real) when a write fails inside H5Ocopy, e.g. on a full disk or
+// past a file size limit; so the room a copy of `bytes` needs is checked before it starts, with a
+// margin for the metadata it adds.
+void require_room_for_copy(hid_t destination, double bytes, const std::string& what) {
+  const double needed = bytes * 1.1 + 65536.0;
+  hsize_t size = 0;
+  if (const Handle file(H5Iget_file_id(destination), H5Fclose); file) H5Fget_filesize(file.get(), &size);
+  const ssize_t n = H5Fget_name(destination, nullptr, 0);
+  std::string name(static_cast<std::size_t>(std::max<ssize_t>(n, 0)), '\0');
+  if (n > 0) H5Fget_name(destination, name.data(), static_cast<std::size_t>(n) + 1);
+  H5Eclear2(H5E_DEFAULT);
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      static_cast<double>(size) + needed > static_cast<double>(limit.rlim_cur))
+    throw Error(fmt::format("HDF5: cannot copy {}: it needs about {:.0f} bytes more in {}: {}", what, needed, name,
+                            system_error_text(EFBIG)));
+  struct statvfs fs {};
+  const std::filesystem::path directory = std::filesystem::path(name).parent_path();
+  if (!name.empty() && ::statvfs(directory.empty() ? "." : directory.c_str(), &fs) == 0 &&
+      static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize) < needed)
+    throw Error(fmt::format("HDF5: cannot copy {}: it needs about {:.0f} bytes in {}: {}", what, needed, name,
+                            system_error_text(ENOSPC)));
+}
+
+}  // namespace
+
 void Group::copy(std::string_view source_path, const Group& destination, std::string_view destination_path) const {
   quiet();
   const std::string s(source_path), d(destination_path);
+  require_room_for_copy(destination.id(), storage_below(id(), s), s + " of " + describe());
   Handle lcpl = intermediate_lcpl();
   check_status(H5Ocopy(id(), s.c_str(), destination.id(), d.c_str(), H5P_DEFAULT, lcpl.get()),
                [&] { return fmt::format("cannot copy {} from {} to {}", s, describe(), destination.describe()); });
@@ -693,6 +785,8 @@ File File::open(const std::filesystem::path& path, bool writable) {
   quiet();
   const std::string p = path.string();
   if (!std::filesystem::exists(path)) throw Error(fmt::format("cannot open {}: no such file", p));
+  // HDF5 would wait forever on a FIFO with no writer, and cannot read a device or a directory.
+  require_regular_input(path);
   Handle fapl = file_access();
   return File(Handle(check(H5Fopen(p.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl.get()),
                            [&] { return fmt::format("cannot open {} (is it an HDF5 file?)", p); }),
@@ -723,17 +817,17 @@ void File::close() {
 
 // ---- explicit instantiations ---------------------------------------------------------------------
 
-#define HAFF_H5_INSTANTIATE(T)                                                                               \
-  template void Object::set_attribute<T>(std::string_view, T) const;                                         \
-  template void Object::set_attribute<T>(std::string_view, std::span<const T>) const;                        \
-  template T Object::attribute<T>(std::string_view) const;                                                   \
-  template std::vector<T> Object::attribute_array<T>(std::string_view) const;                                \
-  template bool Dataset::holds<T>() const;                                                                   \
-  template std::vector<T> Dataset::read<T>() const;                                                          \
-  template void Dataset::write<T>(std::span<const T>) const;                                                 \
-  template void Dataset::append<T>(std::span<const T>) const;                                                \
-  template Dataset Group::write<T>(std::string_view, std::span<const T>, const std::vector<hsize_t>&) const; \
-  template Dataset Group::create_series<T>(std::string_view, const std::vector<hsize_t>&, hsize_t) const;    \
+#define HAFF_H5_INSTANTIATE(T)                                                                                  \
+  template void Object::set_attribute<T>(std::string_view, T) const;                                            \
+  template void Object::set_attribute<T>(std::string_view, std::span<const T>) const;                           \
+  template T Object::attribute<T>(std::string_view) const;                                                      \
+  template std::vector<T> Object::attribute_array<T>(std::string_view) const;                                   \
+  template bool Dataset::holds<T>() const;                                                                      \
+  template std::vector<T> Dataset::read<T>() const;                                                             \
+  template void Dataset::write<T>(std::span<const T>) const;                                                    \
+  template void Dataset::append<T>(std::span<const T>) const;                                                   \
+  template Dataset Group::write<T>(std::string_view, std::span<const T>, const std::vector<hsize_t>&) const;    \
+  template Dataset Group::create_series<T>(std::string_view, const std::vector<hsize_t>&, hsize_t, bool) const; \
   template Dataset Group::write_checksummed<T>(std::string_view, std::span<const T>) const;
 
 HAFF_H5_INSTANTIATE(double)

@@ -2,19 +2,21 @@ haff_add_gtest(haff-test-theory
   SOURCES test_statics.cpp test_sonine.cpp test_haff_law.cpp test_temperature_ode.cpp test_steady_state.cpp
           test_vacf.cpp test_transport.cpp test_stability.cpp test_second_sonine.cpp test_structure.cpp
           test_rough_spheres.cpp test_rough_sonine.cpp
-          test_viscoelastic_restitution.cpp test_viscoelastic.cpp
+          test_viscoelastic_restitution.cpp test_viscoelastic.cpp test_shear.cpp
+          test_mixture_statics.cpp test_mixture_rates.cpp test_mixture.cpp
   LIBS haff::theory GSL::gsl Eigen3::Eigen)
 
 # `haff theory` end to end: the JSON keys other tools rely on, array lengths and errors.
 function(haff_theory_cli_test name)
-  cmake_parse_arguments(ARG "EXPECT_FAIL" "ERROR_REGEX" "ARGS;NUMBERS;ARRAYS;EQUALS" ${ARGN})
+  cmake_parse_arguments(ARG "EXPECT_FAIL" "ERROR_REGEX" "ARGS;NUMBERS;ARRAYS;EQUALS;NULLS" ${ARGN})
   string(REPLACE ";" "\\;" args "${ARG_ARGS}")
+  string(REPLACE ";" "\\;" nulls "${ARG_NULLS}")
   string(REPLACE ";" "\\;" numbers "${ARG_NUMBERS}")
   string(REPLACE ";" "\\;" arrays "${ARG_ARRAYS}")
   string(REPLACE ";" "\\;" equals "${ARG_EQUALS}")
   add_test(NAME app.theory.${name}
            COMMAND ${CMAKE_COMMAND} -DHAFF=$<TARGET_FILE:haff> -DARGS=${args} -DNUMBERS=${numbers} -DARRAYS=${arrays}
-                   -DEQUALS=${equals} -DEXPECT_FAIL=${ARG_EXPECT_FAIL} -DERROR_REGEX=${ARG_ERROR_REGEX}
+                   -DEQUALS=${equals} -DNULLS=${nulls} -DEXPECT_FAIL=${ARG_EXPECT_FAIL} -DERROR_REGEX=${ARG_ERROR_REGEX}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_json_check.cmake)
   set_tests_properties(app.theory.${name} PROPERTIES LABELS app TIMEOUT 60)
 endfunction()
@@ -71,6 +73,51 @@ haff_theory_cli_test(viscoelastic_heated_json
   NUMBERS steady.T steady.a2 late_exponent)
 haff_theory_cli_test(viscoelastic_rejects_negative_b
   ARGS theory viscoelastic --b -1 EXPECT_FAIL ERROR_REGEX "material constant b = -1")
+haff_theory_cli_test(mixture_json
+  ARGS theory mixture --d 3 --n 0.02 --mass-ratio 4 --size-ratio 1 --x1 0.5 --r11 0.8 --r22 0.8 --r12 0.8
+       --A 0.001 --json
+  NUMBERS temperature_ratio_hcs temperature_ratio_heated_force temperature_ratio_heated_velocity cooling_rate
+          cooling_rate_t T1_heated_force T2_heated_force T1_heated_velocity T2_heated_velocity
+          temperature_ratio_hcs_sonine temperature_ratio_heated_force_sonine temperature_ratio_heated_velocity_sonine
+          cooling_rate_sonine a2_1_hcs_sonine a2_2_hcs_sonine T1_heated_force_sonine chi_12 inputs.mass_ratio)
+haff_theory_cli_test(mixture_2d_size_ratio_json
+  ARGS theory mixture --d 2 --n 0.05 --mass-ratio 2 --size-ratio 2 --x1 0.3 --r 0.5 --r12 0.75 --N 1000 --json
+  NUMBERS temperature_ratio_hcs temperature_ratio_heated_force T2_heated_velocity chi_11 chi_22
+  EQUALS r12=0.75 r11=0.5 inputs.d=2)
+# The elastic control: equipartition exactly in the cooling state and in both heated states.
+haff_theory_cli_test(mixture_elastic_is_at_equipartition
+  ARGS theory mixture --mass-ratio 4 --size-ratio 2 --x1 0.2 --r 1 --json
+  EQUALS temperature_ratio_hcs=1.0 temperature_ratio_heated_force=1.0 temperature_ratio_heated_velocity=1.0
+         temperature_ratio_hcs_sonine=1.0)
+haff_theory_cli_test(mixture_rejects_missing_restitution
+  ARGS theory mixture --r11 0.9 --r12 0.9 EXPECT_FAIL ERROR_REGEX "--r22")
+haff_theory_cli_test(mixture_rejects_fraction
+  ARGS theory mixture --r 0.9 --x1 1.5 EXPECT_FAIL ERROR_REGEX "x_1 = 1.5")
+haff_theory_cli_test(mixture_rejects_restitution
+  ARGS theory mixture --r 0.9 --r12 1.2 EXPECT_FAIL ERROR_REGEX "r_12 = 1.2 is outside")
+haff_theory_cli_test(shear_json
+  ARGS theory shear --d 3 --r 0.7 --json
+  NUMBERS a_star P_xx P_yy P_zz P_xy eta_star zeta_star kinetic.P_xy pressure N1 N2 energy_balance_residual a2
+          eta_navier_stokes eta_navier_stokes_second_sonine chi inputs.n
+  NULLS steady viscous_heating inputs.a
+  EQUALS model=grad density_model=enskog inputs.d=3)
+haff_theory_cli_test(shear_2d_steady_json
+  ARGS theory shear --d 2 --r 0.5 --n 0.05 --model grad-nonlinear --density-model chi --a 0.01 --json
+  NUMBERS a_star P_xx P_yy P_xy eta_star zeta_star steady.T steady.nu_0 steady.eta_0 steady.P_xy steady.zeta
+  NULLS P_zz N2 kinetic.P_zz
+  EQUALS model=grad-nonlinear density_model=chi)
+haff_theory_cli_test(shear_bgk_viscous_heating_json
+  ARGS theory shear --d 3 --r 1 --model bgk --a 0.001 --T 1 --json
+  NUMBERS a2 viscous_heating.dT_dt viscous_heating.dT_dt_second_sonine viscous_heating.eta viscous_heating.a_star
+  NULLS steady)
+haff_theory_cli_test(shear_rejects_model
+  ARGS theory shear --r 0.7 --model burnett EXPECT_FAIL ERROR_REGEX "--model burnett is not one of grad, grad-nonlinear, bgk")
+haff_theory_cli_test(shear_rejects_density_model
+  ARGS theory shear --r 0.7 --density-model dense EXPECT_FAIL ERROR_REGEX "--density-model dense is not one of")
+haff_theory_cli_test(shear_rejects_negative_rate
+  ARGS theory shear --r 0.7 --a -1 EXPECT_FAIL ERROR_REGEX "shear rate --a = -1")
+haff_theory_cli_test(shear_temperature_needs_rate
+  ARGS theory shear --r 0.7 --T 1 EXPECT_FAIL ERROR_REGEX "--T requires --a")
 haff_theory_cli_test(rejects_restitution_above_one
   ARGS theory steady --r 1.5 --json EXPECT_FAIL ERROR_REGEX "r = 1.5 is outside \\(0, 1\\]")
 haff_theory_cli_test(rejects_close_packing
