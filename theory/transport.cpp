@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "theory/closed_form/transport.hpp"
 #include "theory/collision_frequency.hpp"
 #include "theory/cooling.hpp"
 #include "theory/preconditions.hpp"
@@ -35,9 +36,7 @@ DiluteTransport dilute_transport(int d, double r, SonineApproximation approximat
 double elastic_shear_viscosity(const Gas& gas, double T) {
   validate(gas);
   require_positive("temperature T", T);
-  const double d = gas.d;
-  return (d + 2.0) * std::tgamma(0.5 * d) / (8.0 * std::pow(std::numbers::pi, 0.5 * (d - 1.0))) *
-         std::sqrt(gas.mass * T) / std::pow(gas.sigma, d - 1.0);
+  return closed_form::elastic_shear_viscosity(gas.d, gas.sigma, gas.mass, T);
 }
 
 double elastic_viscosity_second_sonine_factor(int d) {

@@ -88,6 +88,9 @@ const char* name(Clock v) {
 const char* name(Solver v) {
   return v == Solver::edmd ? "edmd" : "dsmc";
 }
+const char* name(Boundary v) {
+  return v == Boundary::periodic ? "periodic" : "lees-edwards";
+}
 const char* name(EngineScheme v) {
   switch (v) {
     case EngineScheme::automatic:

@@ -39,6 +39,9 @@ enum class Solver { edmd, dsmc };
 // windows (md/edmd/windows/engine.hpp), or the faster of the two for the packing fraction
 // (md/config/engine_scheme.hpp).
 enum class EngineScheme { automatic, cells, windows };
+// The box's boundaries: periodic in every direction, or Lees-Edwards (uniform shear flow along x
+// with the gradient along y, u_x = a (y - L_y/2), a = system.shear_rate).
+enum class Boundary { periodic, lees_edwards };
 
 struct SystemConfig {
   int d = 3;
@@ -50,6 +53,9 @@ struct SystemConfig {
   double mass = 1.0;
   std::int64_t seed = 1;
   Solver solver = Solver::edmd;
+  Boundary boundary = Boundary::periodic;
+  // The shear rate a of Lees-Edwards boundaries; set exactly when boundary == lees_edwards.
+  std::optional<double> shear_rate;
   // Rough spheres: moment of inertia I = inertia_q m sigma^2 / 4; set exactly when the rule is rough.
   std::optional<double> inertia_q;
 
@@ -199,6 +205,7 @@ const char* name(Clock v);
 const char* name(Solver v);
 const char* name(DsmcKernel v);
 const char* name(EngineScheme v);
+const char* name(Boundary v);
 
 // A list member's name (the collision rule, the thermostat).
 template <class List>
@@ -240,6 +247,10 @@ struct EnumNames<Solver> {
 template <>
 struct EnumNames<DsmcKernel> {
   static constexpr std::array values{DsmcKernel::hard_sphere, DsmcKernel::maxwell};
+};
+template <>
+struct EnumNames<Boundary> {
+  static constexpr std::array values{Boundary::periodic, Boundary::lees_edwards};
 };
 template <>
 struct EnumNames<EngineScheme> {

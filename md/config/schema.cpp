@@ -416,6 +416,26 @@ std::vector<KeySpec> build_schema() {
                   .why("\"edmd\": the paper's method; DSMC is the reference that separates kinetic theory's "
                        "approximations from the correlations of the real gas."));
 
+  k.push_back(Key("system.boundary", HAFF_FIELD(system.boundary))
+                  .doc("Boundaries of the box: \"periodic\" in every direction, or \"lees-edwards\": uniform shear "
+                       "flow along x with the gradient along y, u_x = a (y - L_y/2), a = `system.shear_rate` (Lees "
+                       "and Edwards, J. Phys. C 5, 1921 (1972)). Shear acts from the start of production (the "
+                       "elastic equilibration is unsheared); temperatures and pressure tensors are then those of the "
+                       "peculiar velocities V = v - u(y). With `system.solver` = \"dsmc\" it is the sheared "
+                       "homogeneous Boltzmann-Enskog equation (docs/dsmc.md); the event-driven engines do not have "
+                       "Lees-Edwards boundaries yet. No thermostat: the shear heats the gas.")
+                  .why("\"periodic\": the homogeneous gas of the paper."));
+  k.push_back(Key("system.shear_rate", HAFF_FIELD(system.shear_rate))
+                  .doc("Shear rate a = du_x/dy of Lees-Edwards boundaries (in 1/time): flow along x, gradient along "
+                       "y. The steady state has a* = a/nu_0(T) fixed by r (docs/theory.md section 15), so a sets "
+                       "the steady temperature.")
+                  .above(0.0)
+                  .when_absent("required with `system.boundary` = \"lees-edwards\"")
+                  .used_when({[](const RunConfig& c) { return c.system.boundary == Boundary::lees_edwards; },
+                              "`system.boundary` = \"lees-edwards\"", "system.boundary"})
+                  .required_when({[](const RunConfig& c) { return c.system.boundary == Boundary::lees_edwards; },
+                                  "`system.boundary` = \"lees-edwards\"", "system.boundary"}));
+
   // [initial]
   k.push_back(Key("initial.T0", HAFF_FIELD(initial.T0))
                   .doc("Initial temperature T = m <v^2>/d, reached exactly by rescaling the drawn velocities "

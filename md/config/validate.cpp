@@ -249,6 +249,7 @@ class Checks {
     if (need == &ObservableNeeds::spins)
       return with_type_at<Rules<3>>(c_.production.rule.index, []<class Rule>() { return has_spins<Rule>; });
     if (need == &ObservableNeeds::positions) return c_.system.solver == Solver::edmd || c_.dsmc.track_positions;
+    if (need == &ObservableNeeds::shear) return c_.system.boundary == Boundary::lees_edwards;
     return true;
   }
 
@@ -273,6 +274,9 @@ class Checks {
                         "has constant restitution only; use dsmc.kernel = \"hard-sphere\"",
                         quote_toml(name(p.rule))),
             {"production.rule", "dsmc.kernel"});
+    sheared_run();
+    observable_needs(&ObservableNeeds::shear,
+                     "a sheared run: set system.boundary = \"lees-edwards\" and system.shear_rate");
     std::string spinning;
     for_each_type<Rules<3>>([&]<std::size_t, class Rule>() {
       if (has_spins<Rule>) spinning += (spinning.empty() ? "" : " or ") + quote_toml(Rule::name);
@@ -286,6 +290,38 @@ class Checks {
           "production needs an end: give at least one of production.tau_max, production.t_max and "
           "production.collisions_max",
           {"production.tau_max", "production.t_max"});
+  }
+
+  // Lees-Edwards boundaries: DSMC only for now, no thermostat (the shear is the energy input, and
+  // a thermostat acting on lab-frame velocities would heat the flow), no tracked positions (DSMC's
+  // velocities are the peculiar ones).
+  void sheared_run() {
+    // A rate without the boundaries that shear would be ignored: a run meant to be sheared would
+    // quietly simulate the homogeneous gas.
+    if (c_.system.boundary != Boundary::lees_edwards && given_.count("system.shear_rate") &&
+        clean({"system.shear_rate"}))
+      error(fmt::format("system.shear_rate does not apply with system.boundary = {}: it only has an effect when "
+                        "system.boundary = \"lees-edwards\"; set that, or remove system.shear_rate",
+                        quote_toml(name(c_.system.boundary))),
+            {"system.shear_rate"});
+    if (c_.system.boundary != Boundary::lees_edwards || !clean({"system.boundary"})) return;
+    if (c_.system.solver == Solver::edmd && clean({"system.solver"}))
+      error(
+          "system.boundary = \"lees-edwards\" is not available with system.solver = \"edmd\": the event-driven "
+          "engines do not have Lees-Edwards boundaries yet; use system.solver = \"dsmc\" (the sheared "
+          "Boltzmann-Enskog equation)",
+          {"system.boundary", "system.solver"});
+    if (c_.thermostat.kind != ThermostatKind::named("none") && clean({"thermostat.kind"}))
+      error(fmt::format("thermostat.kind = {} does not apply with system.boundary = \"lees-edwards\": the shear "
+                        "heats the gas and collisions cool it, and a thermostat would change that steady state; "
+                        "set thermostat.kind = \"none\"",
+                        quote_toml(name(c_.thermostat.kind))),
+            {"thermostat.kind"});
+    if (c_.system.solver == Solver::dsmc && c_.dsmc.track_positions && clean({"dsmc.track_positions"}))
+      error(
+          "dsmc.track_positions = true does not apply with system.boundary = \"lees-edwards\": DSMC follows the "
+          "peculiar velocities of the sheared gas, whose free flights are not the particles' displacements",
+          {"dsmc.track_positions"});
   }
 
   // A grid's own consistency and its fit inside the production phase.

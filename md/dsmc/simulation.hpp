@@ -27,6 +27,10 @@
 //    semantics, through a View<D> that reads the velocity records in place (tracked positions
 //    are folded into the box at the sample, md/dsmc/folded_positions.hpp). tau = 2 (collisions) / N.
 //
+//  - Uniform shear flow (start_shear): the records hold the peculiar velocities at a common reference
+//    time, streamed exactly between collisions (md/dsmc/shear_streaming.hpp); views and collisions
+//    see V(t).
+//
 //  - Collision rules (md/rules/): the rule decides the restitution of each collision through the
 //    same concept as in the engine (md/rules/rule.hpp), and a ContactRule (rough spheres) applies
 //    the whole change at the sampled impact direction through its contact hook, with its
@@ -63,6 +67,7 @@
 #include "md/dsmc/majorant.hpp"
 #include "md/dsmc/parameters.hpp"
 #include "md/dsmc/random_stream.hpp"
+#include "md/dsmc/shear_streaming.hpp"
 #include "md/rules/constant_restitution.hpp"
 #include "md/rules/rule.hpp"
 #include "md/thermostats/none.hpp"
@@ -146,6 +151,11 @@ class Simulation {
   // Thermostat actions from the current time on (the first global action at now + dt).
   void start_thermostat();
   void stop_thermostat();
+  // Uniform shear flow at rate a > 0 from the current time on: the velocities are then the
+  // peculiar ones, streamed V_x -= a V_y dt between collisions (md/dsmc/shear_streaming.hpp). Not
+  // with a thermostat nor with tracked positions.
+  void start_shear(double a);
+  [[nodiscard]] double shear_rate() const { return shear_.rate; }
   // The restitution may change between runs (elastic equilibration, then production): the rule's
   // (md/run/solvers.hpp sets a rule's further production parameters through rule()).
   void set_restitution(double r) {
@@ -175,11 +185,16 @@ class Simulation {
   [[nodiscard]] double tau() const { return 2.0 * static_cast<double>(ctr_.collisions) / static_cast<double>(n_); }
   [[nodiscard]] const Counters& counters() const { return ctr_; }
   [[nodiscard]] const SchemeStats& scheme_stats() const { return stats_; }
+  // The stored velocity record (sheared: the peculiar velocity at the last rebase, not at time()).
   [[nodiscard]] const Vec<D>& velocity(std::size_t i) const { return q_[i].v; }
-  // Velocities in identity order (a copy).
+  // Velocities in identity order at time() (a copy).
   [[nodiscard]] std::vector<Vec<D>> velocities() const {
     std::vector<Vec<D>> out(n_);
-    for (std::size_t i = 0; i < n_; ++i) out[i] = q_[i].v;
+    const double s = shear_.on() ? shear_.strain(now_) : 0.0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      out[i] = q_[i].v;
+      if (s != 0.0) ShearStreaming::stream<D>(out[i], s);
+    }
     return out;
   }
   [[nodiscard]] const Parameters& parameters() const { return p_; }
@@ -237,6 +252,20 @@ class Simulation {
   // once per state and time (several observers sampled at one point share them).
   [[nodiscard]] View<D> view_at(double t) {
     ParticleArrays<D> arrays = ParticleArrays<D>::velocities(&q_.data()->v, sizeof(ParticleRecord<D>));
+    // Sheared: the view reads V(t), streamed into a buffer once per state and time.
+    if (const double s = shear_.on() ? shear_.strain(t) : 0.0; s != 0.0) {
+      if (!(sheared_filled_ && sheared_version_ == state_version_ && sheared_time_ == t)) {
+        sheared_v_.resize(n_);
+        for (std::size_t i = 0; i < n_; ++i) {
+          sheared_v_[i] = q_[i].v;
+          ShearStreaming::stream<D>(sheared_v_[i], s);
+        }
+        sheared_filled_ = true;
+        sheared_version_ = state_version_;
+        sheared_time_ = t;
+      }
+      arrays = ParticleArrays<D>::velocities(sheared_v_.data(), sizeof(Vec<D>));
+    }
     if (p_.track_positions) {
       if (!(view_filled_ && view_version_ == state_version_ && view_time_ == t)) {
         folded_.fill([this](std::size_t i) -> const Vec<D>& { return q_[i].v; }, x_.data(), tx_.data(), n_, box_, t);
@@ -302,8 +331,9 @@ class Simulation {
     if constexpr (Kernel::rate_depends_on_g) {
       const double ra = majorant_.rate_a(rate_constant_, n_);
       const double rb = majorant_.rate_b(rate_constant_);
-      rate_ = ra + rb;
-      share_a_ = rate_ > 0.0 ? ra / rate_ : 1.0;
+      const double total = ra + rb;
+      rate_ = total * shear_.bound;  // 1 without shear (md/dsmc/shear_streaming.hpp)
+      share_a_ = total > 0.0 ? ra / total : 1.0;
       // The acceptance tests of md/dsmc/simulation_impl.hpp with the rescaling of U folded in.
       accept_a_ = 4.0 * majorant_.split_speed2() / (share_a_ * share_a_);
       two_s_ = 2.0 * majorant_.split_speed();
@@ -371,7 +401,11 @@ class Simulation {
     }
   }
 
-  void collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2);
+  // g: the relative velocity at the collision; strain: the shear strain since the records' time
+  // (0 without shear).
+  void collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2, double strain);
+  bool sheared_acceptance(Vec<D>& g, double& g2, double& strain);
+  void rebase_shear(double t);
   bool on_collision_mark(StopReason& reason);
   bool on_time_mark(StopReason& reason, bool& restarted);
   void global_action(double t);
@@ -391,6 +425,7 @@ class Simulation {
       if (!heap_.empty()) action = std::min(action, heap_.front().first);
     const RunMarks m = next_marks(stop_, observers_, n_, action);
     time_mark_ = m.time;
+    if (shear_.on() && !at_rest_) time_mark_ = std::min(time_mark_, shear_.next_rebase());
     collision_mark_ = m.collisions;
     set_threshold();
   }
@@ -412,6 +447,11 @@ class Simulation {
   Rule rule_;
   Box<D> box_{};
   FoldedPositions<D> folded_;
+  ShearStreaming shear_;
+  std::vector<Vec<D>> sheared_v_;  // V(t) for the view (sheared runs)
+  std::uint64_t sheared_version_ = 0;
+  double sheared_time_ = 0.0;
+  bool sheared_filled_ = false;
   // Velocity changes so far (collisions, kicks, clock resets): the folded positions are current
   // while their version and time match.
   std::uint64_t state_version_ = 0, view_version_ = 0;

@@ -62,8 +62,10 @@ RunResult Simulation<D, Kernel, Thermostat, Rule>::run(const StopCondition& stop
       for (int k = 0; k < D; ++k) g[k] = q_[i].v[k] - q_[j].v[k];
       g2 = norm2<D>(g);
     }
+    double strain = 0.0;
+    if (accept && shear_.on()) accept = sheared_acceptance(g, g2, strain);
     if (accept) {
-      collide(i, j, g, g2);
+      collide(i, j, g, g2, strain);
       if (ctr_.collisions >= collision_mark_) {
         now_ = candidate_time();
         if (on_collision_mark(reason)) return {reason};
@@ -76,8 +78,58 @@ RunResult Simulation<D, Kernel, Thermostat, Rule>::run(const StopCondition& stop
   }
 }
 
+// Sheared: the candidate accepted by the scheme of the records' relative velocity g_w is accepted
+// again with probability |g(t)| / (kappa |g_w|) (md/dsmc/shear_streaming.hpp); g becomes g(t).
 template <int D, class Kernel, class Thermostat, class Rule>
-void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2) {
+bool Simulation<D, Kernel, Thermostat, Rule>::sheared_acceptance(Vec<D>& g, double& g2, double& strain) {
+  now_ = candidate_time();
+  strain = shear_.strain(now_);
+  ShearStreaming::stream<D>(g, strain);
+  const double gw2 = g2;
+  g2 = norm2<D>(g);
+  if constexpr (Kernel::rate_depends_on_g) {
+    const double u = rng_.uniform_open();
+    return u * u * shear_.bound * shear_.bound * gw2 < g2;
+  } else {
+    return true;  // the Maxwell rate does not depend on g
+  }
+}
+
+// All records to V(t): the reference time moves to t, the majorant is recomputed for the new
+// velocities and the candidate process restarts at its new rate (the caller restarts the clock).
+template <int D, class Kernel, class Thermostat, class Rule>
+void Simulation<D, Kernel, Thermostat, Rule>::rebase_shear(double t) {
+  const double s = shear_.strain(t);
+  if (s != 0.0)
+    for (auto& r : q_) ShearStreaming::stream<D>(r.v, s);
+  shear_.base = t;
+  ++state_version_;
+  if constexpr (Kernel::rate_depends_on_g)
+    refresh_bound();
+  else
+    energy_ = kinetic_energy();
+}
+
+template <int D, class Kernel, class Thermostat, class Rule>
+void Simulation<D, Kernel, Thermostat, Rule>::start_shear(double a) {
+  if (!(a > 0.0) || !(a < 1e300))
+    throw std::invalid_argument(fmt::format("the shear rate a must be positive and finite, got {}", a));
+  if constexpr (Thermostat::has_global_actions || Thermostat::has_particle_events)
+    throw std::invalid_argument(
+        "uniform shear flow: a thermostat would act on the peculiar velocities; none is allowed");
+  if (p_.track_positions)
+    throw std::invalid_argument(
+        "uniform shear flow: the free flights of peculiar velocities are no displacements; "
+        "track_positions is not allowed");
+  if (shear_.on()) rebase_shear(now_);
+  shear_.start(a, now_);
+  restart_clock_at(now_);
+  pending_beyond_mark_ = false;
+}
+
+template <int D, class Kernel, class Thermostat, class Rule>
+void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2,
+                                                      double strain) {
   const Impact<D> imp = Kernel::sample(g, g2, rng_);
   const bool observed = !collision_observers_.empty();
   if (p_.track_positions || observed || reads_collision_time<Rule>()) {
@@ -89,6 +141,11 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
   }
   Vec<D>& a = q_[i].v;
   Vec<D>& b = q_[j].v;
+  // Sheared: the rule acts on V(t) (md/dsmc/shear_streaming.hpp).
+  if (strain != 0.0) {
+    ShearStreaming::stream<D>(a, strain);
+    ShearStreaming::stream<D>(b, strain);
+  }
   double e = 1.0, loss = 0.0, virial = 0.0;
   Vec<D> impulse{};  // on i (observers only)
   if constexpr (ContactRule<Rule, D>) {
@@ -100,6 +157,10 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
     if (!(r2 > 0.0)) {
       // g.n = 0 (an event of probability zero): no normal velocity, no direction, no collision.
       ++ctr_.grazing;
+      if (strain != 0.0) {
+        ShearStreaming::unstream<D>(a, strain);
+        ShearStreaming::unstream<D>(b, strain);
+      }
       return;
     }
     const double bn = dot<D>(rij, g);
@@ -123,6 +184,10 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
     virial = p_.mass * f * p_.sigma * gn;
     if (observed)
       for (int k = 0; k < D; ++k) impulse[k] = -p_.mass * f * imp.gn_n[k];
+  }
+  if (strain != 0.0) {
+    ShearStreaming::unstream<D>(a, strain);
+    ShearStreaming::unstream<D>(b, strain);
   }
   rule_.on_collision(i, j, now_);
   ++ctr_.collisions;
@@ -175,6 +240,10 @@ bool Simulation<D, Kernel, Thermostat, Rule>::on_time_mark(StopReason& reason, b
       global_action(t);
       rate_changed = Kernel::rate_depends_on_g;
     }
+  }
+  if (shear_.on() && t >= shear_.next_rebase()) {
+    rebase_shear(t);
+    rate_changed = true;
   }
   if (rate_changed) {
     restart_clock_at(t);
@@ -277,6 +346,7 @@ template <int D, class Kernel, class Thermostat, class Rule>
 void Simulation<D, Kernel, Thermostat, Rule>::reset_clock() {
   const double t0 = now_;
   t_base_ -= t0;
+  shear_.base -= t0;
   for (auto& t : tx_) t -= t0;
   thermo_.shift_time(t0);
   rule_.shift_time(t0);
@@ -325,6 +395,7 @@ StateArrays Simulation<D, Kernel, Thermostat, Rule>::save_state() const {
     s.put("particles/position", std::move(x), D);
     s.put("particles/local_time", tx_);
   }
+  if (shear_.on()) s.put("dsmc/shear", std::vector<double>{shear_.rate, shear_.base, shear_.window, shear_.bound});
   thermo_.save(s);
   rule_.save(s);
   return s;
@@ -363,6 +434,11 @@ void Simulation<D, Kernel, Thermostat, Rule>::load_state(const StateArrays& s) {
     if (f >= n_) throw std::runtime_error("checkpoint: dsmc/fast out of range");
   majorant_.restore(s.get<double>("dsmc/majorant", SpeedSplitMajorant::scalar_count),
                     std::vector<std::uint32_t>(fast.begin(), fast.end()), q_);
+  if (s.has("dsmc/shear")) {
+    const auto& sh = s.get<double>("dsmc/shear", 4);
+    if (!(sh[0] > 0.0) || !(sh[3] >= 1.0)) throw std::runtime_error("checkpoint: dsmc/shear is not a shear state");
+    shear_ = ShearStreaming{sh[0], sh[1], sh[2], sh[3]};
+  }
   set_rate();
   rate_ = clock[0];
   t_base_ = clock[1];

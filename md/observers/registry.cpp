@@ -13,7 +13,9 @@
 #include "md/observers/kinetic_energy.hpp"
 #include "md/observers/mean_square_displacement.hpp"
 #include "md/observers/pressure.hpp"
+#include "md/observers/pressure_tensor.hpp"
 #include "md/observers/rotational_temperature.hpp"
+#include "md/observers/shear_state.hpp"
 #include "md/observers/sonine_coefficients.hpp"
 #include "md/observers/spin_moments.hpp"
 #include "md/observers/structure_factor.hpp"
@@ -115,6 +117,64 @@ void require_dimension(const RecorderSetup& s, int D, const char* name) {
 std::vector<std::pair<std::string, std::vector<double>>> shell_constants(const WaveShells& w, std::size_t shells) {
   return {{"k", std::vector<double>(w.k.begin(), w.k.begin() + static_cast<std::ptrdiff_t>(shells))},
           {"vectors", std::vector<double>(w.count.begin(), w.count.begin() + static_cast<std::ptrdiff_t>(shells))}};
+}
+
+// The pressure tensor, [d][d] per sample; with or without the collisional part.
+ObservableEntry pressure_tensor(bool collisional) {
+  ObservableEntry e;
+  e.name = collisional ? "pressure_tensor" : "pressure_tensor_kinetic";
+  e.kind = ObservableKind::one_time;
+  e.summary =
+      collisional
+          ? "pressure tensor P_ab: kinetic part (m/V) sum_i c_ia c_ib at the sample (c = v - V, centre-of-mass frame; "
+            "peculiar velocities in a sheared run) plus the collisional transfer sum r_ij,a J_i,b / (V dt) over the "
+            "interval since the previous sample (impulses J and contact vectors r = x_i - x_j; the first: since "
+            "production began; NaN when no time elapsed). DSMC's contact vectors are those of its sampled impacts "
+            "(no shear displacement); EDMD with Lees-Edwards boundaries is not built yet"
+          : "kinetic part of the pressure tensor (m/V) sum_i c_ia c_ib at the sample, c = v - V (centre-of-mass "
+            "frame; peculiar velocities in a sheared run): DSMC's whole momentum flux";
+  e.series = [name = e.name, summary = e.summary](const RecorderOptions& o) {
+    const std::size_t d = o.box_edges.empty() ? 3 : o.box_edges.size();
+    return std::vector<SeriesSpec>{
+        SeriesSpec{name, {d, d}, summary, "mass / (length^(d-2) time^2)", "[a][b], a, b = x, y(, z)", {}}};
+  };
+  if (collisional)
+    e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+      constexpr int D = decltype(d)::value;
+      return std::make_unique<PressureTensorRecorder<D>>(s.clock, s.points, true);
+    });
+  else
+    e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+      constexpr int D = decltype(d)::value;
+      return std::make_unique<PressureTensorRecorder<D>>(s.clock, s.points, false);
+    });
+  return e;
+}
+
+ObservableEntry shear_state() {
+  ObservableEntry e;
+  e.name = "shear_state";
+  e.kind = ObservableKind::one_time;
+  e.summary =
+      "reduced state of uniform shear flow (system.boundary = \"lees-edwards\"): a* = a/nu_0(T), eta* = -P_xy/(a "
+      "eta_0(T)) with the P_xy of pressure_tensor and of pressure_tensor_kinetic, zeta* = zeta/nu_0 from the energy "
+      "dissipated since the previous sample; eta_0 = (5/(16 sigma^2)) sqrt(m T/pi), nu_0 = n T/eta_0 = (16/5) "
+      "sqrt(pi) n sigma^2 sqrt(T/m) in 3D, eta_0 = (1/(2 sigma)) sqrt(m T/pi), nu_0 = 2 sqrt(pi) n sigma sqrt(T/m) "
+      "in 2D (docs/theory.md section 15); steady state: a*^2 eta* = (d/2) zeta*";
+  e.needs = {.shear = true};
+  e.series = [summary = e.summary](const RecorderOptions&) {
+    return std::vector<SeriesSpec>{SeriesSpec{"shear_state",
+                                              {ShearStateRecorder<3>::values},
+                                              summary,
+                                              "1",
+                                              "a*, eta* (total P_xy), eta* (kinetic P_xy), zeta*",
+                                              {}}};
+  };
+  e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+    constexpr int D = decltype(d)::value;
+    return std::make_unique<ShearStateRecorder<D>>(s.clock, s.points, s.options.shear_rate);
+  });
+  return e;
 }
 
 ObservableEntry structure_factor() {
@@ -255,6 +315,9 @@ std::vector<ObservableEntry> build_registry() {
       "pressure over the interval since the previous sample: kinetic n <T> plus collisional virial / (d V dt) "
       "(the first: since production began; NaN when no time elapsed)",
       "mass / (length^(d-2) time^2), the last 1", {4}, "p, kinetic part n <T>, collisional part, Z = p / (n <T>)"));
+  r.push_back(pressure_tensor(true));
+  r.push_back(pressure_tensor(false));
+  r.push_back(shear_state());
   r.push_back(structure_factor());
   r.push_back(velocity_correlation());
   r.push_back(two_time<VelocityAutocorrelationRecorder>(

@@ -47,6 +47,7 @@ struct RecorderOptions {
   HistogramShape histogram;
   std::vector<double> box_edges;  // the box (system.d of them); the velocity-field recorders' lattice
   double sigma = 1.0;
+  double shear_rate = 0.0;  // system.shear_rate of Lees-Edwards boundaries; 0: periodic
   StructureOptions structure;
 };
 
@@ -84,6 +85,7 @@ struct ObservableNeeds {
   bool spins = false;      // angular velocities: a rule whose particles spin (md/rules/rule.hpp, has_spins)
   bool positions = false;  // positions (DSMC has them only with dsmc.track_positions)
   bool structure = false;  // the wave vectors and mesh of [sampling.structure] (RecorderOptions::structure)
+  bool shear = false;      // a sheared run (system.boundary = "lees-edwards"; RecorderOptions::shear_rate)
 };
 
 struct ObservableEntry {

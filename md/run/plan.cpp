@@ -20,6 +20,7 @@ RecorderOptions recorder_options(const config::RunConfig& c) {
   o.histogram.speeds = std::find(h.kinds.begin(), h.kinds.end(), "speed") != h.kinds.end();
   if (c.system.N > 0 && (c.system.n || c.system.box)) o.box_edges = c.system.box_edges();
   o.sigma = c.system.sigma;
+  if (c.system.boundary == config::Boundary::lees_edwards && c.system.shear_rate) o.shear_rate = *c.system.shear_rate;
   o.structure = c.sampling.structure;
   return o;
 }

@@ -120,7 +120,13 @@ struct SolverOps<Engine<D, Rule, Thermostat>> {
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
     return std::make_unique<Sim>(s, make_rule<Rule>(c), make_thermostat<Thermostat>(c, r));
   }
-  static void start_production(Sim& sim, const config::RunConfig& c) { start_production_rule(sim.rule(), c); }
+  static void start_production(Sim& sim, const config::RunConfig& c) {
+    if (c.system.boundary != config::Boundary::periodic)
+      throw std::invalid_argument(
+          "system.boundary = \"lees-edwards\": the event-driven engines do not have "
+          "Lees-Edwards boundaries yet (md/config/validate.cpp refuses it)");
+    start_production_rule(sim.rule(), c);
+  }
 };
 
 // DSMC of the homogeneous Boltzmann-Enskog equation.
@@ -138,7 +144,16 @@ struct SolverOps<dsmc::Simulation<D, Kernel, Thermostat, Rule>> {
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
     return std::make_unique<Sim>(s, make_thermostat<Thermostat>(c, r), make_rule<Rule>(c));
   }
-  static void start_production(Sim& sim, const config::RunConfig& c) { start_production_rule(sim.rule(), c); }
+  // Production: the rule's parameters and, with Lees-Edwards boundaries, the shear (the
+  // equilibration is unsheared).
+  static void start_production(Sim& sim, const config::RunConfig& c) {
+    start_production_rule(sim.rule(), c);
+    if (c.system.boundary == config::Boundary::lees_edwards) {
+      if (!c.system.shear_rate)
+        throw std::invalid_argument("system.shear_rate is not set (a valid configuration has it)");
+      sim.start_shear(*c.system.shear_rate);
+    }
+  }
 };
 
 }  // namespace haff::md::run

@@ -140,11 +140,11 @@ TEST(DeclaredKeys, ParametersGivenToAnotherRuleAreRefused) {
   EXPECT_GE(refused, 4);
 }
 
-// An observable that needs spins, positions or the structure options: refused without them,
+// An observable that needs spins, positions, a sheared run or the structure options: refused without them,
 // accepted with them; [sampling.structure] has an effect exactly when one needing it is sampled.
 TEST(DeclaredKeys, ObservablesGetWhatTheyNeed) {
   const std::string base = "[system]\nN = 100\n[production]\nr = 0.9\ntau_max = 10.0\n";
-  int spins = 0, positions = 0, structure = 0;
+  int spins = 0, positions = 0, structure = 0, shear = 0;
   for (const auto& e : observable_registry()) {
     if (e.kind == ObservableKind::histogram) continue;
     SCOPED_TRACE(e.name);
@@ -161,7 +161,15 @@ TEST(DeclaredKeys, ObservablesGetWhatTheyNeed) {
                 std::string::npos);
       EXPECT_TRUE(errors_of(base, {sampled, "system.solver=\"dsmc\"", "dsmc.track_positions=true"}).empty());
     }
-    if (!e.needs.spins && !e.needs.positions) {
+    if (e.needs.shear) {
+      ++shear;
+      EXPECT_NE(joined(errors_of(base, {sampled, "system.solver=\"dsmc\""})).find("needs a sheared run"),
+                std::string::npos);
+      EXPECT_TRUE(errors_of(base, {sampled, "system.solver=\"dsmc\"", "system.boundary=\"lees-edwards\"",
+                                   "system.shear_rate=0.1"})
+                      .empty());
+    }
+    if (!e.needs.spins && !e.needs.positions && !e.needs.shear) {
       EXPECT_TRUE(errors_of(base, {sampled, "system.solver=\"dsmc\""}).empty());
     }
     RunConfig c;
@@ -174,6 +182,7 @@ TEST(DeclaredKeys, ObservablesGetWhatTheyNeed) {
   EXPECT_GE(spins, 3);
   EXPECT_GE(positions, 4);
   EXPECT_GE(structure, 3);
+  EXPECT_GE(shear, 1);
 }
 
 }  // namespace

@@ -11,3 +11,7 @@ haff_add_gtest(haff-test-dsmc-run
   SOURCES test_run.cpp
   LIBS haff::md
   LABELS statistical)
+haff_add_gtest(haff-test-dsmc-shear
+  SOURCES test_shear.cpp
+  LIBS haff::md haff::theory
+  LABELS statistical)

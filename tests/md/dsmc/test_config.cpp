@@ -108,5 +108,48 @@ TEST(DsmcConfig, KeysWithoutEffectWarn) {
   EXPECT_FALSE(b.config.dsmc.chi.has_value());  // reset: it has no effect
 }
 
+// Uniform shear flow (system.boundary = "lees-edwards", system.shear_rate): the keys load, round-trip
+// and default to the periodic box; every bad combination is refused naming its keys.
+TEST(DsmcConfig, ShearKeysLoadAndBadCombinationsNameTheirKeys) {
+  const std::vector<std::string> shear{"system.boundary=\"lees-edwards\"", "system.shear_rate=0.1"};
+  EXPECT_EQ(load_string(base, "test").config.system.boundary, Boundary::periodic);
+  const Loaded a = load_string(base, "test", shear);
+  EXPECT_EQ(a.config.system.boundary, Boundary::lees_edwards);
+  EXPECT_EQ(a.config.system.shear_rate, 0.1);
+  EXPECT_TRUE(a.warnings.empty());
+  EXPECT_EQ(from_toml(to_toml(a.config), "round-trip"), a.config);
+  auto contains = [](const std::string& error, std::initializer_list<const char*> keys) {
+    if (error.empty()) return ::testing::AssertionFailure() << "no error";
+    for (const char* k : keys)
+      if (error.find(k) == std::string::npos) return ::testing::AssertionFailure() << "no " << k << " in: " << error;
+    return ::testing::AssertionSuccess();
+  };
+  // A rate without Lees-Edwards boundaries; a negative or zero rate; Lees-Edwards without a rate.
+  EXPECT_TRUE(contains(error_of(base, {"system.shear_rate=0.1"}), {"system.shear_rate", "system.boundary"}));
+  EXPECT_TRUE(contains(error_of(base, {shear[0], "system.shear_rate=-0.1"}), {"system.shear_rate"}));
+  EXPECT_TRUE(contains(error_of(base, {shear[0], "system.shear_rate=0.0"}), {"system.shear_rate"}));
+  EXPECT_TRUE(contains(error_of(base, {shear[0]}), {"system.shear_rate", "required"}));
+  EXPECT_TRUE(contains(error_of(base, {"system.boundary=\"sliding\""}), {"system.boundary"}));
+  // A thermostat together with shear.
+  std::vector<std::string> heated = shear;
+  heated.push_back("thermostat.kind=\"white_noise\"");
+  EXPECT_TRUE(contains(error_of(base, heated), {"thermostat.kind", "system.boundary"}));
+  // The event-driven engines have no Lees-Edwards boundaries yet.
+  std::vector<std::string> edmd = shear;
+  edmd.push_back("system.solver=\"edmd\"");
+  EXPECT_TRUE(contains(error_of(base, edmd), {"system.boundary", "system.solver"}));
+  // Tracked positions are no displacements of the sheared gas.
+  std::vector<std::string> tracked = shear;
+  tracked.push_back("dsmc.track_positions=true");
+  EXPECT_TRUE(contains(error_of(base, tracked), {"dsmc.track_positions", "system.boundary"}));
+  // shear_state needs a sheared run; the pressure tensors do not.
+  EXPECT_TRUE(contains(error_of(base, {"sampling.observables=[\"shear_state\"]"}),
+                       {"sampling.observables", "shear_state", "system.boundary"}));
+  EXPECT_EQ(error_of(base, {"sampling.observables=[\"pressure_tensor\", \"pressure_tensor_kinetic\"]"}), "");
+  std::vector<std::string> sampled = shear;
+  sampled.push_back("sampling.observables=[\"temperature\", \"pressure_tensor\", \"shear_state\"]");
+  EXPECT_EQ(error_of(base, sampled), "");
+}
+
 }  // namespace
 }  // namespace haff::md::config

@@ -45,6 +45,8 @@ void check_round_trip() {
   c.system.N = 300;
   c.system.n = 0.05;
   c.sampling.structure.mesh = 8;
+  c.system.boundary = config::Boundary::lees_edwards;  // shear_state's rate (the recorders only compute)
+  c.system.shear_rate = 0.1;
   const auto init = make_initial_state<D>(300, 0.05, Placement::random, 1.0, 21);
   // Rough particles, so that every observable, rotational_temperature included, has samples.
   Engine<D, RoughSpheres<D>> whole(init, RoughSpheres<D>(0.9, 0.3));
