@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -176,7 +177,7 @@ TEST_F(ShearRun, SteadyStateMatchesKineticTheoryWithinItsKnownGap) {
   EXPECT_FALSE(agrees(m, 0.75, other)) << other;
   // Beyond both levels: the anisotropy P_zz > P_yy that Grad and BGK lack (0.042 by the other DSMC).
   EXPECT_GT(m.P_zz.mean - m.P_yy.mean, 0.03) << report;
-  std::cout << report;
+  std::cout << report << other;
 }
 
 // In the steady state the shear work balances the collisional loss exactly, a P_xy = -(d/2) n T zeta
