@@ -402,7 +402,10 @@ class Simulation {
   }
 
   // g: the relative velocity at the collision; strain: the shear strain since the records' time
-  // (0 without shear).
+  // (read only when Sheared).
+  template <bool Sheared>
+  RunResult run_candidates();
+  template <bool Sheared>
   void collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2, double strain);
   bool sheared_acceptance(Vec<D>& g, double& g2, double& strain);
   void rebase_shear(double t);

@@ -22,6 +22,15 @@ RunResult Simulation<D, Kernel, Thermostat, Rule>::run(const StopCondition& stop
     if (on_time_mark(reason, restarted)) return {reason};
   }
   if (ctr_.events >= stop_.events) return {StopReason::events};
+  // The sheared loop is a loop of its own, so that a periodic run executes the same instructions
+  // as without shear (shear starts and stops only between runs).
+  return shear_.on() ? run_candidates<true>() : run_candidates<false>();
+}
+
+template <int D, class Kernel, class Thermostat, class Rule>
+template <bool Sheared>
+RunResult Simulation<D, Kernel, Thermostat, Rule>::run_candidates() {
+  StopReason reason{};
   for (;;) {
     if (next_candidate(reason)) return {reason};
     ++ctr_.events;
@@ -63,9 +72,10 @@ RunResult Simulation<D, Kernel, Thermostat, Rule>::run(const StopCondition& stop
       g2 = norm2<D>(g);
     }
     double strain = 0.0;
-    if (accept && shear_.on()) accept = sheared_acceptance(g, g2, strain);
+    if constexpr (Sheared)
+      if (accept) accept = sheared_acceptance(g, g2, strain);
     if (accept) {
-      collide(i, j, g, g2, strain);
+      collide<Sheared>(i, j, g, g2, strain);
       if (ctr_.collisions >= collision_mark_) {
         now_ = candidate_time();
         if (on_collision_mark(reason)) return {reason};
@@ -128,8 +138,9 @@ void Simulation<D, Kernel, Thermostat, Rule>::start_shear(double a) {
 }
 
 template <int D, class Kernel, class Thermostat, class Rule>
+template <bool Sheared>
 void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2,
-                                                      double strain) {
+                                                      [[maybe_unused]] double strain) {
   const Impact<D> imp = Kernel::sample(g, g2, rng_);
   const bool observed = !collision_observers_.empty();
   if (p_.track_positions || observed || reads_collision_time<Rule>()) {
@@ -142,7 +153,7 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
   Vec<D>& a = q_[i].v;
   Vec<D>& b = q_[j].v;
   // Sheared: the rule acts on V(t) (md/dsmc/shear_streaming.hpp).
-  if (strain != 0.0) {
+  if constexpr (Sheared) {
     ShearStreaming::stream<D>(a, strain);
     ShearStreaming::stream<D>(b, strain);
   }
@@ -157,7 +168,7 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
     if (!(r2 > 0.0)) {
       // g.n = 0 (an event of probability zero): no normal velocity, no direction, no collision.
       ++ctr_.grazing;
-      if (strain != 0.0) {
+      if constexpr (Sheared) {
         ShearStreaming::unstream<D>(a, strain);
         ShearStreaming::unstream<D>(b, strain);
       }
@@ -185,7 +196,7 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
     if (observed)
       for (int k = 0; k < D; ++k) impulse[k] = -p_.mass * f * imp.gn_n[k];
   }
-  if (strain != 0.0) {
+  if constexpr (Sheared) {
     ShearStreaming::unstream<D>(a, strain);
     ShearStreaming::unstream<D>(b, strain);
   }
