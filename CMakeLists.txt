@@ -17,7 +17,6 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(HAFF_WERROR "Treat compiler warnings as errors" ON)
 option(HAFF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(HAFF_NATIVE "Optimise for the build machine (-march=native)" OFF)
 set(HAFF_MPI "AUTO" CACHE STRING "Build the MPI ensemble runner: ON, OFF or AUTO (when found)")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)

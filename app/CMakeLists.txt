@@ -2,6 +2,7 @@
 # info.
 add_executable(haff
   main.cpp
+  instruction_set.cpp
   commands/bench.cpp
   commands/bench_dsmc.cpp
   commands/bench_dsmc_study.cpp
@@ -29,6 +30,7 @@ add_executable(haff
   commands/validate.cpp
 )
 add_dependencies(haff haff_git_commit)
+target_compile_definitions(haff PRIVATE "HAFF_INSTRUCTION_SET_FLAG=\"${HAFF_INSTRUCTION_SET_FLAG}\"")
 target_include_directories(haff PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(haff PRIVATE haff::validation haff::md haff::theory haff::theory_queries CLI11::CLI11 fmt::fmt
                                    nlohmann_json::nlohmann_json haff::build_flags)

@@ -26,10 +26,7 @@ target_link_libraries(haff_theory
   PUBLIC fmt::fmt
   PRIVATE haff::build_flags GSL::gsl SUNDIALS::cvode Eigen3::Eigen)
 haff_add_subdirectories()
-if(HAFF_NATIVE)
-  # With AVX-512 (-march=native on this machine class) GCC 12 reports a maybe-uninitialized
-  # register inside Eigen's Householder reflections (_mm512_extractf64x4_pd, an intrinsic whose
-  # pass-through operand is unused): a false positive in library code that -Werror turns into a
-  # failed build. Only the file that runs Eigen's eigen-solver is exempted.
-  set_source_files_properties(stability.cpp structure.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-endif()
+# Theory is built at the portable level whatever the build's: Eigen's packet width (2 doubles with
+# SSE2, 8 with AVX-512) sets the order of its sums, and theory/ is not where the time goes
+# (cmake/HaffInstructionSet.cmake).
+haff_build_at_portable_level(haff_theory haff_theory_queries)

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands/commands.hpp"
+#include "app/instruction_set.hpp"
 #include "haff/git_commit.hpp"
 #include "haff/version.hpp"
 
@@ -12,6 +13,7 @@ namespace haff::app {
 
 namespace {
 nlohmann::json build_info() {
+  const InstructionSet isa = instruction_set();
   return {
       {"version", haff::version},
       {"git_commit", haff::git_commit},
@@ -26,6 +28,10 @@ nlohmann::json build_info() {
 #else
       {"mpi", false},
 #endif
+      // Results do not depend on it (cmake/HaffInstructionSet.cmake); speed does.
+      {"instruction_set", isa.level},
+      {"instruction_set_flag", isa.flag},
+      {"cpu_has_instruction_set", isa.cpu_has_it},
   };
 }
 }  // namespace
@@ -41,7 +47,7 @@ void register_info(CLI::App& app) {
       return;
     }
     for (const auto& [key, value] : info.items())
-      std::cout << fmt::format("{:<12} {}\n", key, value.is_string() ? value.get<std::string>() : value.dump());
+      std::cout << fmt::format("{:<24} {}\n", key, value.is_string() ? value.get<std::string>() : value.dump());
   });
 }
 

@@ -4,6 +4,9 @@ haff_add_gtest(haff-test-theory
           test_rough_spheres.cpp test_rough_sonine.cpp
           test_viscoelastic_restitution.cpp test_viscoelastic.cpp
   LIBS haff::theory GSL::gsl Eigen3::Eigen)
+# At the library's level (theory/CMakeLists.txt): the test's own Eigen code would otherwise be
+# merged with the library's at link time.
+haff_build_at_portable_level(haff-test-theory)
 
 # `haff theory` end to end: the JSON keys other tools rely on, array lengths and errors.
 function(haff_theory_cli_test name)
