@@ -21,6 +21,11 @@ struct StopCondition {
 
 enum class StopReason { tau, time, collisions, events, no_more_events };
 
+// What run(stop) of every solver returns.
+struct RunResult {
+  StopReason reason;
+};
+
 [[nodiscard]] inline const char* to_string(StopReason r) {
   switch (r) {
     case StopReason::tau:

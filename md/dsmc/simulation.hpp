@@ -63,16 +63,13 @@
 #include "md/dsmc/majorant.hpp"
 #include "md/dsmc/parameters.hpp"
 #include "md/dsmc/random_stream.hpp"
+#include "md/rules/collision_law.hpp"
 #include "md/rules/constant_restitution.hpp"
 #include "md/rules/rule.hpp"
 #include "md/thermostats/none.hpp"
 #include "md/thermostats/thermostat.hpp"
 
 namespace haff::md::dsmc {
-
-struct RunResult {
-  StopReason reason;
-};
 
 // Book-keeping of the collision scheme beyond md::Counters (never reset by reset_clock()).
 struct SchemeStats {

@@ -92,8 +92,9 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
   double e = 1.0, loss = 0.0, virial = 0.0;
   Vec<D> impulse{};  // on i (observers only)
   if constexpr (ContactRule<Rule, D>) {
-    // The rule's contact in the engine's terms: at contact x_i - x_j = -sigma n, of which the rule
-    // reads the direction only; rij = -(g.n) n has it (|rij| = |g.n|), and bn = rij . g < 0.
+    // The collision law (md/rules/collision_law.hpp) at the contact in the engine's terms: at
+    // contact x_i - x_j = -sigma n, of which the rule reads the direction only; rij = -(g.n) n
+    // has it (|rij| = |g.n|), and bn = rij . g < 0.
     Vec<D> rij;
     for (int k = 0; k < D; ++k) rij[k] = -imp.gn_n[k];
     const double r2 = norm2<D>(rij);
@@ -103,14 +104,16 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
       return;
     }
     const double bn = dot<D>(rij, g);
-    const ContactChange<D> c = rule_.contact(i, j, now_, rij, r2, bn, a, b);
+    const CollisionOutcome<D> c = collide_pair<D>(rule_, i, j, now_, rij, r2, bn, a, b, p_.mass);
     e = c.restitution;
-    loss = 0.25 * p_.mass * (1.0 - e * e) * bn * bn / r2 + p_.mass * c.tangential_loss;
+    loss = c.loss;
     // The normal impulse on i is -m f rij = m f |g.n| n; its virial with x_i - x_j = -sigma n.
     virial = -p_.mass * c.f * p_.sigma * std::sqrt(r2);
     if (observed)
       for (int k = 0; k < D; ++k) impulse[k] = -p_.mass * c.f * rij[k] + p_.mass * c.tangential[k];
   } else {
+    // Eq. (1) applied to the sampled (g.n) n directly (md/rules/collision_law.hpp says why this
+    // branch keeps its own order of operations).
     const double gn = std::sqrt(imp.gn_abs2);
     e = rule_.restitution(i, j, now_, gn);
     const double f = 0.5 * (1.0 + e);
@@ -123,8 +126,8 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
     virial = p_.mass * f * p_.sigma * gn;
     if (observed)
       for (int k = 0; k < D; ++k) impulse[k] = -p_.mass * f * imp.gn_n[k];
+    rule_.on_collision(i, j, now_);
   }
-  rule_.on_collision(i, j, now_);
   ++ctr_.collisions;
   ++total_collisions_;
   ++state_version_;

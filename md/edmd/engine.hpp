@@ -17,8 +17,6 @@
 // (md/thermostats/): the hot loop has no virtual calls. Observers (md/observers/) are called
 // only at their sample points. md/edmd/engine.cpp instantiates the standard combinations.
 
-#include <time.h>
-
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -34,6 +32,7 @@
 
 #include "md/common/box.hpp"
 #include "md/common/counters.hpp"
+#include "md/common/cpu_time.hpp"
 #include "md/common/huge_buffer.hpp"
 #include "md/common/initial_state.hpp"
 #include "md/common/marks.hpp"
@@ -46,26 +45,15 @@
 #include "md/edmd/calendar.hpp"
 #include "md/edmd/cells.hpp"
 #include "md/edmd/collapse.hpp"
+#include "md/edmd/options.hpp"
 #include "md/edmd/particles.hpp"
 #include "md/edmd/predict.hpp"
+#include "md/rules/collision_law.hpp"
 #include "md/rules/rule.hpp"
 #include "md/thermostats/none.hpp"
 #include "md/thermostats/thermostat.hpp"
 
 namespace haff::md {
-
-struct EngineOptions {
-  // Cell edge; 0 picks default_cell_edge() for the density.
-  double cell_edge = 0.0;
-  // Sort the particle arrays by cell every this many events per particle (0: never). Keeps the
-  // particles of neighbouring cells close in memory; matters for large N (docs/engine.md).
-  double reorder_events_per_particle = 20.0;
-  // Debug: check for overlapping pairs every this many events (0: never); throws on overlap.
-  std::uint64_t overlap_check_every = 0;
-  // Inelastic-collapse detection (md/edmd/collapse.hpp).
-  std::uint32_t collapse_block = 4096;
-  double collapse_ratio = 1e-9;
-};
 
 // CPU time of global thermostat actions: the kick itself (positions brought up to date, velocities
 // kicked, centre of mass removed) and the prediction of every particle's events that follows.
@@ -73,23 +61,6 @@ struct GlobalActionTiming {
   std::uint64_t global_actions = 0;
   double kick_seconds = 0.0;
   double predict_seconds = 0.0;
-};
-
-inline double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-struct RunResult {
-  StopReason reason;
-};
-
-// Smallest separation found by Engine::check_overlaps().
-struct OverlapReport {
-  double min_distance = std::numeric_limits<double>::infinity();
-  std::uint32_t id_i = no_particle, id_j = no_particle;
-  bool overlapping = false;
 };
 
 template <int D, class Rule, class Thermostat = NoThermostat<D>>
@@ -203,7 +174,8 @@ class Engine {
       throw std::invalid_argument("initial state: positions and velocities differ in number");
     if (n_ < 2) throw std::invalid_argument(fmt::format("the particle number N must be at least 2, got {}", n_));
     if (n_ >= (std::size_t{1} << 31)) throw std::invalid_argument("the particle number N must be below 2^31");
-    if (!(sigma_ > 0.0)) throw std::invalid_argument(fmt::format("the diameter sigma must be positive, got {}", sigma_));
+    if (!(sigma_ > 0.0))
+      throw std::invalid_argument(fmt::format("the diameter sigma must be positive, got {}", sigma_));
     if (!(mass_ > 0.0)) throw std::invalid_argument(fmt::format("the mass m must be positive, got {}", mass_));
     for (const auto& v : init.velocities)
       for (double c : v)
@@ -706,49 +678,23 @@ class Engine {
       return;
     }
     const double r2 = norm2<D>(r);
-    if constexpr (ContactRule<Rule, D>) {
-      // The rule applies the whole change (normal and tangential); loss is translational.
-      const ContactChange<D> c = rule_.contact(i, j, now_, r, r2, bn, a.v, b.v);
-      ++a.count;
-      ++b.count;
-      ++ctr_.collisions;
-      const double loss =
-          0.25 * mass_ * (1.0 - c.restitution * c.restitution) * bn * bn / r2 + mass_ * c.tangential_loss;
-      ctr_.virial -= mass_ * c.f * r2;
-      ctr_.energy_loss += loss;
-      rule_.on_collision(i, j, now_);
-      if (!collision_observers_.empty()) notify_collision(i, j, r, c.f, c.restitution, loss, &c.tangential);
-    } else {
-      const double e = rule_.restitution(i, j, now_, bn / std::sqrt(r2));
-      // Paper Eq. (1): v_i' = v_i - (1 + e)/2 (v_ij . n) n, v_j' = v_j + (1 + e)/2 (v_ij . n) n.
-      const double f = 0.5 * (1.0 + e) * bn / r2;
-      for (int k = 0; k < D; ++k) {
-        a.v[k] -= f * r[k];
-        b.v[k] += f * r[k];
-      }
-      ++a.count;
-      ++b.count;
-      ++ctr_.collisions;
-      const double loss = 0.25 * mass_ * (1.0 - e * e) * bn * bn / r2;
-      ctr_.virial -= mass_ * f * r2;
-      ctr_.energy_loss += loss;
-      rule_.on_collision(i, j, now_);
-      if (!collision_observers_.empty()) notify_collision(i, j, r, f, e, loss);
+    const CollisionOutcome<D> c = collide_pair<D>(rule_, i, j, now_, r, r2, bn, a.v, b.v, mass_);
+    ++a.count;
+    ++b.count;
+    ++ctr_.collisions;
+    ctr_.virial -= mass_ * c.f * r2;
+    ctr_.energy_loss += c.loss;
+    if (!collision_observers_.empty()) {
+      CollisionEvent<D> event{now_, i, j, blk_[i].slot.id, blk_[j].slot.id, r, {}, c.restitution, c.loss};
+      for (int k = 0; k < D; ++k) event.impulse[k] = -mass_ * c.f * r[k];
+      if constexpr (ContactRule<Rule, D>)
+        for (int k = 0; k < D; ++k) event.impulse[k] += mass_ * c.tangential[k];
+      for (auto* o : collision_observers_) o->on_collision(event);
     }
     predict(i, j);
     predict(j, i);
     schedule(i);
     schedule(j);
-  }
-
-  // `tangential`: the velocity change of i beyond the normal impulse (rough particles), or null.
-  void notify_collision(std::uint32_t i, std::uint32_t j, const Vec<D>& r, double f, double e, double loss,
-                        const Vec<D>* tangential = nullptr) {
-    CollisionEvent<D> c{now_, i, j, blk_[i].slot.id, blk_[j].slot.id, r, {}, e, loss};
-    for (int k = 0; k < D; ++k) c.impulse[k] = -mass_ * f * r[k];
-    if (tangential != nullptr)
-      for (int k = 0; k < D; ++k) c.impulse[k] += mass_ * (*tangential)[k];
-    for (auto* o : collision_observers_) o->on_collision(c);
   }
 
   void cross(std::uint32_t i) {

@@ -33,6 +33,7 @@
 #include "md/common/state_arrays.hpp"
 #include "md/common/vec.hpp"
 #include "md/common/view.hpp"
+#include "md/rules/collision_law.hpp"
 #include "md/rules/rule.hpp"
 
 namespace haff::md {
@@ -108,12 +109,9 @@ struct RoughSpheres {
 
     ContactChange<D> c;
     c.restitution = r;
-    // The normal part exactly as the engine computes it (md/edmd/engine.hpp, collide).
-    c.f = 0.5 * (1.0 + r) * bn / r2;
-    for (int k = 0; k < D; ++k) {
-      vi[k] -= c.f * rij[k];
-      vj[k] += c.f * rij[k];
-    }
+    // The normal part is the collision law's (md/rules/collision_law.hpp).
+    c.f = normal_impulse_factor(r, bn, r2);
+    apply_normal_impulse<D>(c.f, rij, vi, vj);
     const double eta = q * (1.0 + beta) / (2.0 * (1.0 + q));
     for (int k = 0; k < D; ++k) {
       c.tangential[k] = -eta * gt[k];

@@ -462,14 +462,15 @@ class Engine {
     if (imp.grazing) {
       ++ctr_.grazing;
     } else {
+      const CollisionOutcome<D>& out = imp.outcome;
       ++ctr_.collisions;
-      ctr_.virial -= mass_ * imp.f * norm2<D>(imp.r);
-      ctr_.energy_loss += imp.loss;
+      ctr_.virial -= mass_ * out.f * imp.r2;
+      ctr_.energy_loss += out.loss;
       if (!collision_observers_.empty()) {
-        CollisionEvent<D> c{now_, i, j, ids_[i], ids_[j], imp.r, {}, imp.e, imp.loss};
-        for (int k = 0; k < D; ++k) c.impulse[k] = -mass_ * imp.f * imp.r[k];
+        CollisionEvent<D> c{now_, i, j, ids_[i], ids_[j], imp.r, {}, out.restitution, out.loss};
+        for (int k = 0; k < D; ++k) c.impulse[k] = -mass_ * out.f * imp.r[k];
         if constexpr (ContactRule<Rule, D>)
-          for (int k = 0; k < D; ++k) c.impulse[k] += mass_ * imp.tangential[k];
+          for (int k = 0; k < D; ++k) c.impulse[k] += mass_ * out.tangential[k];
         for (auto* o : collision_observers_) o->on_collision(c);
       }
     }

@@ -21,7 +21,7 @@
 #include "md/common/box.hpp"
 #include "md/common/vec.hpp"
 #include "md/edmd/predict.hpp"
-#include "md/rules/rule.hpp"
+#include "md/rules/collision_law.hpp"
 
 namespace haff::md::windows {
 
@@ -93,16 +93,15 @@ inline void advance_and_fold(Body<D>& b, double t, const Box<D>& box, std::array
 // What a collision did (for counters and observers).
 template <int D>
 struct Impulse {
-  Vec<D> r{};            // x_a - x_b at contact (minimum image)
-  double f = 0.0;        // v_a -= f r, v_b += f r
-  Vec<D> tangential{};   // rough particles: v_a += tangential, v_b -= tangential on top
-  double e = 1.0;        // restitution used
-  double loss = 0.0;     // (translational) kinetic energy removed
-  bool grazing = false;  // no normal approach after round-off: no impulse
+  Vec<D> r{};                   // x_a - x_b at contact (minimum image)
+  double r2 = 0.0;              // |r|^2
+  CollisionOutcome<D> outcome;  // what the collision law did
+  bool grazing = false;         // no normal approach after round-off: no impulse
 };
 
 // Collision of bodies a and b (memory indices ia, ib) at time t: both are brought to t and
-// folded, then the paper's Eq. (1) impulse is applied. Symmetric in (a, b) to the last bit.
+// folded, then the collision law (md/rules/collision_law.hpp) is applied. Symmetric in (a, b) to
+// the last bit.
 template <int D, class Rule>
 inline Impulse<D> collide_bodies(Body<D>& a, Body<D>& b, std::uint32_t ia, std::uint32_t ib, double t,
                                  const Box<D>& box, double mass, Rule& rule, std::array<std::int32_t, D>& image_a,
@@ -122,24 +121,8 @@ inline Impulse<D> collide_bodies(Body<D>& a, Body<D>& b, std::uint32_t ia, std::
     out.grazing = true;
     return out;
   }
-  const double r2 = norm2<D>(out.r);
-  if constexpr (ContactRule<Rule, D>) {
-    // The rule applies the whole change (normal and tangential); loss is translational.
-    const ContactChange<D> c = rule.contact(ia, ib, t, out.r, r2, bn, a.v, b.v);
-    out.e = c.restitution;
-    out.f = c.f;
-    out.tangential = c.tangential;
-    out.loss = 0.25 * mass * (1.0 - out.e * out.e) * bn * bn / r2 + mass * c.tangential_loss;
-  } else {
-    out.e = rule.restitution(ia, ib, t, bn / std::sqrt(r2));
-    out.f = 0.5 * (1.0 + out.e) * bn / r2;
-    for (int k = 0; k < D; ++k) {
-      a.v[k] -= out.f * out.r[k];
-      b.v[k] += out.f * out.r[k];
-    }
-    out.loss = 0.25 * mass * (1.0 - out.e * out.e) * bn * bn / r2;
-  }
-  rule.on_collision(ia, ib, t);
+  out.r2 = norm2<D>(out.r);
+  out.outcome = collide_pair<D>(rule, ia, ib, t, out.r, out.r2, bn, a.v, b.v, mass);
   return out;
 }
 

@@ -77,7 +77,7 @@ class BruteForceReference {
           ++grazing_;
         } else {
           log_.push_back(Collision{now_, std::min(i, j), std::max(i, j)});
-          energy_loss_ += imp.loss;
+          energy_loss_ += imp.outcome.loss;
         }
         set(j, Candidate{});
         refresh(j);
