@@ -656,10 +656,7 @@ class Engine {
 
   void collide(std::uint32_t i, std::uint32_t j) {
     if (collapse_.on_collision(now_, now_ - hot(i).t, now_ - hot(j).t))
-      throw InelasticCollapse(fmt::format(
-          "inelastic collapse at t = {}: {} collisions at a single instant (the last between particles {} and {}). "
-          "Use the TC model (rule \"tc\") or a larger restitution coefficient.",
-          now_, collapse_.instant_collisions, blk_[i].slot.id, blk_[j].slot.id));
+      throw InelasticCollapse(collapse_.instant(now_, blk_[i].slot.id, blk_[j].slot.id));
     sync(i, now_);
     sync(j, now_);
     Particle<D>& a = hot(i);

@@ -31,12 +31,9 @@ RunResult Engine<D, Rule, Thermostat>::run(const StopCondition& stop) {
     // Book-keeping first, so that stopping after this event leaves the state an uninterrupted run
     // has at this point.
     if (collapse_.on_event(t, n_)) {
-      const EventSlot<D>& e = slot(i);
-      throw InelasticCollapse(fmt::format(
-          "inelastic collapse at t = {}: the last {} events spanned {} (the block before: {}); particle {} "
-          "collides repeatedly{}. Use the TC model (rule \"tc\") or a larger restitution coefficient.",
-          t, collapse_.block, collapse_.last_span, collapse_.reference, blk_[i].slot.id,
-          e.partner == no_particle ? std::string() : fmt::format(" with particle {}", blk_[e.partner].slot.id)));
+      const std::uint32_t partner = slot(i).partner;
+      throw InelasticCollapse(
+          collapse_.pile_up(t, blk_[i].slot.id, partner == no_particle ? no_particle : blk_[partner].slot.id));
     }
     if (total_events_ >= next_reorder_) reorder();
     if (options_.overlap_check_every != 0 && total_events_ >= next_overlap_check_) {
@@ -194,9 +191,7 @@ StateArrays Engine<D, Rule, Thermostat>::save_state() const {
   s.put_scalar("engine/measured_rate", measured_rate_);
   s.put_scalar("engine/last_global_time", last_global_time_);
   s.put_scalar("engine/events_at_last_global", events_at_last_global_);
-  s.put("engine/collapse", std::vector<double>{static_cast<double>(collapse_.in_block), collapse_.block_start,
-                                               collapse_.reference, collapse_.last_span, collapse_.event_interval,
-                                               static_cast<double>(collapse_.instant_collisions)});
+  s.put("engine/collapse", collapse_.saved());
   save_counters(s, "engine", ctr_);
 
   std::vector<double> x(n_ * D), v(n_ * D), t(n_), coll(n_), cross(n_);
@@ -270,13 +265,7 @@ void Engine<D, Rule, Thermostat>::load_state(const StateArrays& s) {
   measured_rate_ = s.scalar<double>("engine/measured_rate");
   last_global_time_ = s.scalar<double>("engine/last_global_time");
   events_at_last_global_ = s.scalar<std::uint64_t>("engine/events_at_last_global");
-  const auto& col = s.get<double>("engine/collapse", 6);
-  collapse_.in_block = static_cast<std::uint32_t>(col[0]);
-  collapse_.block_start = col[1];
-  collapse_.reference = col[2];
-  collapse_.last_span = col[3];
-  collapse_.event_interval = col[4];
-  collapse_.instant_collisions = static_cast<std::uint64_t>(col[5]);
+  collapse_.restore(s.get<double>("engine/collapse", 6));
   ctr_ = load_counters(s, "engine");
 
   const auto& x = s.get<double>("particles/position", n_, D);

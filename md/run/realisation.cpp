@@ -146,31 +146,35 @@ class RealisationRun {
       try {
         if (engine_->run(chunk).reason != StopReason::events) return;
       } catch (const InelasticCollapse& e) {
-        if (phase_ == Phase::production && c_.production.rule == config::CollisionRule::named("viscoelastic"))
-          throw InelasticCollapse(viscoelastic_collapse_advice(e.what()));
-        if (phase_ != Phase::production || c_.production.rule != config::CollisionRule::named("tc")) throw;
-        throw InelasticCollapse(tc_collapse_advice(e.what(), time_before, collisions_before));
+        throw e.with_advice(collapse_advice(time_before, collisions_before));
       }
       poll();
     }
   }
 
+  // What to do about an inelastic collapse (the engines say only what they saw): the TC model,
+  // unless the run already uses it or the viscoelastic rule.
+  [[nodiscard]] std::string collapse_advice(double time_before, std::uint64_t collisions_before) const {
+    if (phase_ == Phase::production && c_.production.rule == config::CollisionRule::named("viscoelastic"))
+      return viscoelastic_collapse_advice();
+    if (phase_ == Phase::production && c_.production.rule == config::CollisionRule::named("tc"))
+      return tc_collapse_advice(time_before, collisions_before);
+    return "Use the TC model (rule \"tc\") or a larger restitution coefficient.";
+  }
+
   // The viscoelastic rule collapses only when the damping is strong at every accessible speed.
-  [[nodiscard]] std::string viscoelastic_collapse_advice(std::string message) const {
-    if (const auto at = message.find(" Use the TC model"); at != std::string::npos) message.erase(at);
-    return message + fmt::format(
-                         " With production.rule = \"viscoelastic\" (production.viscoelastic_b = {}): lower "
-                         "production.viscoelastic_b or add the TC model with production.t_c{}.",
-                         c_.production.viscoelastic_b.value_or(0.0),
-                         c_.production.t_c ? fmt::format(" (now {}, too small)", *c_.production.t_c) : "");
+  [[nodiscard]] std::string viscoelastic_collapse_advice() const {
+    return fmt::format(
+        "With production.rule = \"viscoelastic\" (production.viscoelastic_b = {}): lower "
+        "production.viscoelastic_b or add the TC model with production.t_c{}.",
+        c_.production.viscoelastic_b.value_or(0.0),
+        c_.production.t_c ? fmt::format(" (now {}, too small)", *c_.production.t_c) : "");
   }
 
   // Under the TC model a collapse means that t_c is too short for this density and restitution:
   // the advice gives a t_c from the mean time between two collisions of a particle, measured over
   // the last chunk of events (or the whole production phase when that chunk had none).
-  [[nodiscard]] std::string tc_collapse_advice(std::string message, double time_before,
-                                               std::uint64_t collisions_before) const {
-    if (const auto at = message.find(" Use the TC model"); at != std::string::npos) message.erase(at);
+  [[nodiscard]] std::string tc_collapse_advice(double time_before, std::uint64_t collisions_before) const {
     const double N = static_cast<double>(c_.system.N);
     const auto collisions = engine_->counters().collisions;
     double interval = collisions > collisions_before ? N * (engine_->time() - time_before) /
@@ -179,7 +183,7 @@ class RealisationRun {
     if (!(interval > 0.0) && collisions > 0) interval = N * engine_->time() / (2.0 * static_cast<double>(collisions));
     const double tc = c_.production.t_c.value_or(0.0);
     std::string advice = fmt::format(
-        " production.t_c = {} is too small for this density and restitution (production.r = {}): the measured "
+        "production.t_c = {} is too small for this density and restitution (production.r = {}): the measured "
         "mean time between two collisions of a particle is {:.4g}",
         tc, c_.production.r, interval);
     // 10^-3 collision intervals leaves a dilute gas all but unchanged; beyond a tenth of the
@@ -189,7 +193,7 @@ class RealisationRun {
       advice += fmt::format("; try production.t_c = {:.3g}", suggested);
     else
       advice += "; a t_c that prevents this collapse would change the gas: raise production.r instead";
-    return message + advice + ".";
+    return advice + ".";
   }
 
   // Collisions and events of both phases so far.

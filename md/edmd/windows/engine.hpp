@@ -453,10 +453,7 @@ class Engine {
 
   void collide(std::uint32_t i, std::uint32_t j) {
     if (collapse_.on_collision(now_, now_ - bodies_[i].t, now_ - bodies_[j].t))
-      throw InelasticCollapse(fmt::format(
-          "inelastic collapse at t = {}: {} collisions at a single instant (the last between particles {} and {}). "
-          "Use the TC model (rule \"tc\") or a larger restitution coefficient.",
-          now_, collapse_.instant_collisions, ids_[i], ids_[j]));
+      throw InelasticCollapse(collapse_.instant(now_, ids_[i], ids_[j]));
     const Impulse<D> imp =
         collide_bodies<D>(bodies_[i], bodies_[j], i, j, now_, box_, mass_, rule_, image_[i], image_[j]);
     if (imp.grazing) {

@@ -35,11 +35,10 @@ RunResult Engine<D, Rule, Thermostat>::run(const StopCondition& stop) {
     }
     queue_.pop();
     process(i, t);
-    if (collapse_.on_event(t, n_))
-      throw InelasticCollapse(
-          fmt::format("inelastic collapse at t = {}: the last {} events spanned {} (the block before: {}); particle {} "
-                      "collides repeatedly. Use the TC model (rule \"tc\") or a larger restitution coefficient.",
-                      t, collapse_.block, collapse_.last_span, collapse_.reference, ids_[i]));
+    if (collapse_.on_event(t, n_)) {
+      const std::uint32_t partner = slots_[i].partner;
+      throw InelasticCollapse(collapse_.pile_up(t, ids_[i], partner == no_particle ? no_particle : ids_[partner]));
+    }
     if (options_.overlap_check_every != 0 && total_events_ >= next_overlap_check_) {
       next_overlap_check_ = total_events_ + options_.overlap_check_every;
       const OverlapReport o = check_overlaps();
@@ -350,9 +349,7 @@ StateArrays Engine<D, Rule, Thermostat>::save_state() const {
   s.put_scalar("engine/mass", mass_);
   s.put_scalar("engine/time", now_);
   s.put_scalar("engine/total_events", total_events_);
-  s.put("engine/collapse", std::vector<double>{static_cast<double>(collapse_.in_block), collapse_.block_start,
-                                               collapse_.reference, collapse_.last_span, collapse_.event_interval,
-                                               static_cast<double>(collapse_.instant_collisions)});
+  s.put("engine/collapse", collapse_.saved());
   save_counters(s, "engine", ctr_);
   const auto& count = grid_.count();
   s.put("windows/cells", std::vector<std::int64_t>(count.begin(), count.end()));
@@ -438,13 +435,7 @@ void Engine<D, Rule, Thermostat>::load_state(const StateArrays& s) {
   allocate(&count);
   now_ = s.scalar<double>("engine/time");
   total_events_ = s.scalar<std::uint64_t>("engine/total_events");
-  const auto& col = s.get<double>("engine/collapse", 6);
-  collapse_.in_block = static_cast<std::uint32_t>(col[0]);
-  collapse_.block_start = col[1];
-  collapse_.reference = col[2];
-  collapse_.last_span = col[3];
-  collapse_.event_interval = col[4];
-  collapse_.instant_collisions = static_cast<std::uint64_t>(col[5]);
+  collapse_.restore(s.get<double>("engine/collapse", 6));
   ctr_ = load_counters(s, "engine");
   const auto& times = s.get<double>("windows/times", 3);
   window_start_ = times[0];

@@ -176,9 +176,21 @@ InitialState<3> three_in_a_row() {
   return s;
 }
 
+// The engine says what it saw, in the exception's fields and its message, and no advice: the run
+// driver adds that (tests/md/run/test_ensemble.cpp).
 TEST(Engine, InelasticCollapseIsDetected) {
   Engine<3, ConstantRestitution> e(three_in_a_row(), ConstantRestitution(0.05));
-  EXPECT_THROW(e.run(StopCondition::at_time(50.0)), InelasticCollapse);
+  try {
+    e.run(StopCondition::at_time(50.0));
+    FAIL() << "no collapse detected";
+  } catch (const InelasticCollapse& c) {
+    const InelasticCollapse::Details& d = c.details();
+    EXPECT_GT(d.time, 0.0);
+    EXPECT_LT(d.time, 50.0);
+    EXPECT_LT(d.particle, 3u);
+    EXPECT_EQ(std::string(c.what()), InelasticCollapse::describe(d));
+    EXPECT_EQ(std::string(c.what()).find("TC model"), std::string::npos) << c.what();
+  }
 }
 
 TEST(Engine, TCModelPreventsCollapse) {

@@ -144,7 +144,17 @@ TEST(RunEnsemble, TheLowestFailingRealisationsErrorIsReported) {
                                         "sampling.tau_w=[]", "output.snapshots=[]", "sampling.t.spacing=none"});
   RunOptions o;
   o.threads = 2;
-  EXPECT_THROW(run_ensemble(c, o), InelasticCollapse);
+  // The run driver writes the advice, once (md/run/realisation.cpp).
+  try {
+    run_ensemble(c, o);
+    FAIL() << "no collapse";
+  } catch (const InelasticCollapse& e) {
+    const std::string what = e.what();
+    const auto first = what.find("Use the TC model");
+    ASSERT_NE(first, std::string::npos) << what;
+    EXPECT_EQ(what.find("Use the TC model", first + 1), std::string::npos) << what;
+    EXPECT_EQ(what.find(InelasticCollapse::describe(e.details())), 0u) << what;
+  }
 }
 
 }  // namespace

@@ -14,6 +14,23 @@ namespace {
 using testing::CollisionLog;
 using testing::expect_same_as_reference;
 
+// Three particles on a line with r below 7 - 4 sqrt(3) collapse (the cell engine's test in
+// tests/md/edmd/test_engine.cpp): the windowed engine stops with InelasticCollapse too.
+TEST(WindowsHardCases, InelasticCollapseIsDetected) {
+  InitialState<3> s;
+  s.box.edge.fill(12.0);
+  s.positions = {{3.0, 6, 6}, {4.01, 6, 6}, {5.02, 6, 6}};
+  s.velocities = {{1.0, 0, 0}, {0, 0, 0}, {-0.2, 0, 0}};
+  Engine<3, ConstantRestitution> e(s, ConstantRestitution(0.05));
+  try {
+    e.run(StopCondition::at_time(50.0));
+    FAIL() << "no collapse detected";
+  } catch (const InelasticCollapse& c) {
+    EXPECT_LT(c.details().particle, 3u);
+    EXPECT_LT(c.details().time, 50.0);
+  }
+}
+
 // One particle 20x faster than the rms speed covers many boxes per window: every box ends in a
 // re-box event, and the pairs must still be the reference's.
 TEST(WindowsHardCases, VeryFastParticle) {
