@@ -16,7 +16,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -28,6 +27,7 @@
 #include "app/commands/bench_thermostat.hpp"
 #include "app/commands/commands.hpp"
 #include "app/commands/process_stats.hpp"
+#include "md/common/scheme_stats.hpp"
 #include "md/edmd/instances.hpp"
 #include "md/edmd/windows/instances.hpp"
 #include "md/init/initial_state.hpp"
@@ -74,7 +74,7 @@ std::unique_ptr<EngineType> make_bench_engine(const EngineBenchOptions& o, const
   using Rule = typename EngineType::rule_type;
   md::EngineOptions opt;
   const Rule rule(bench_rule_parameters(o, false));
-  if constexpr (std::is_same_v<EngineType, md::Engine<D, Rule>>) {
+  if constexpr (md::scheme_name<EngineType> == "cells") {
     opt.cell_edge = o.cell_edge;
     if (o.reorder >= 0.0) opt.reorder_events_per_particle = o.reorder;
     return std::make_unique<EngineType>(init, rule, md::NoThermostat<D>{}, opt);
@@ -110,16 +110,8 @@ nlohmann::json bench_engine(const EngineBenchOptions& o) {
     engine.rule().set_restitution(o.r);
   }
 
-  constexpr bool windowed = !std::is_same_v<EngineType, md::Engine<D, typename EngineType::rule_type>>;
-  double rebuild0 = 0.0;
-  std::uint64_t windows0 = 0, reboxes0 = 0, tests0 = 0, filtered0 = 0;
-  if constexpr (windowed) {
-    rebuild0 = engine.rebuild_seconds();
-    windows0 = engine.windows_started();
-    reboxes0 = engine.reboxes();
-    tests0 = engine.pair_tests();
-    filtered0 = engine.filter_tests();
-  }
+  constexpr bool windowed = md::scheme_name<EngineType> == "windows";
+  const auto before = engine.scheme_stats();
   const bool phase_peak = reset_peak_rss();
   const double cpu0 = process_cpu_seconds();
   const auto wall0 = std::chrono::steady_clock::now();
@@ -131,15 +123,10 @@ nlohmann::json bench_engine(const EngineBenchOptions& o) {
   const auto coll = static_cast<double>(c.collisions);
   const auto ev = static_cast<double>(c.events);
   const std::uint64_t rss = peak_rss_bytes();
-  double cell_edge = 0.0;
-  if constexpr (windowed) {
-    cell_edge = engine.cell_edge();
-  } else {
-    cell_edge = engine.grid().edge[0];
-  }
+  const auto stats = engine.scheme_stats();
   nlohmann::json j = {
       {"benchmark", "engine"},
-      {"scheme", windowed ? "windows" : "cells"},
+      {"scheme", stats.scheme},
       {"d", D},
       {"N", o.N},
       {"n", n},
@@ -148,7 +135,7 @@ nlohmann::json bench_engine(const EngineBenchOptions& o) {
       {"rule", o.rule},
       {"placement", placement == Placement::random ? "random" : "lattice"},
       {"equilibration_tau", o.equilibration_tau},
-      {"cell_edge", cell_edge},
+      {"cell_edge", stats.cell_edge},
       {"collisions", c.collisions},
       {"events", c.events},
       {"crossings", c.crossings},
@@ -170,12 +157,12 @@ nlohmann::json bench_engine(const EngineBenchOptions& o) {
   if constexpr (windowed) {
     // Where the windowed scheme's time goes: window starts (binning and all-pairs tests) against
     // the events in mid-window.
-    const double rebuild = engine.rebuild_seconds() - rebuild0;
+    const double rebuild = stats.rebuild_seconds - before.rebuild_seconds;
     j["window_mean_free_times"] = o.window > 0.0 ? o.window : md::windows::default_window_mean_free_times;
-    j["windows"] = engine.windows_started() - windows0;
-    j["reboxes"] = engine.reboxes() - reboxes0;
-    j["pair_tests_per_collision"] = static_cast<double>(engine.pair_tests() - tests0) / coll;
-    j["filter_tests_per_collision"] = static_cast<double>(engine.filter_tests() - filtered0) / coll;
+    j["windows"] = stats.windows - before.windows;
+    j["reboxes"] = stats.reboxes - before.reboxes;
+    j["pair_tests_per_collision"] = static_cast<double>(stats.pair_tests - before.pair_tests) / coll;
+    j["filter_tests_per_collision"] = static_cast<double>(stats.filter_tests - before.filter_tests) / coll;
     j["rebuild_fraction"] = cpu > 0.0 ? rebuild / cpu : 0.0;
   }
   if (o.rule == "rough") {

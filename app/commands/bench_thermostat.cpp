@@ -73,7 +73,7 @@ nlohmann::json bench_thermostat(const ThermostatBenchOptions& o) {
     BenchEngine<D, WhiteNoise<D>, windowed> heated(init, ConstantRestitution(o.r), WhiteNoise<D>(p));
     heated.start_thermostat();
     progress.run_to_tau(heated, o.N, o.relax, "heated, relaxing");
-    if constexpr (!windowed) heated.reset_global_action_timing();
+    [[maybe_unused]] const auto stats0 = heated.scheme_stats();
     const double c0 = heated.counters().collisions;
     const double cpu0 = process_cpu_seconds();
     progress.run_to_tau(heated, o.N, o.relax + o.tau, "heated, timed");
@@ -81,12 +81,15 @@ nlohmann::json bench_thermostat(const ThermostatBenchOptions& o) {
     const double coll = static_cast<double>(heated.counters().collisions) - c0;
     out["collisions_per_s_heated"] = coll / cpu;
     if constexpr (!windowed) {
-      const auto& tm = heated.global_action_timing();
-      const double per_kick = 1e9 / (static_cast<double>(tm.global_actions) * static_cast<double>(o.N));
-      out["kicks"] = tm.global_actions;
-      out["kick_ns_per_particle"] = tm.kick_seconds * per_kick;
-      out["predict_after_kick_ns_per_particle"] = tm.predict_seconds * per_kick;
-      out["global_action_share_of_cpu"] = (tm.kick_seconds + tm.predict_seconds) / cpu;
+      const auto tm = heated.scheme_stats();
+      const auto kicks = tm.timed_global_actions - stats0.timed_global_actions;
+      const double kick_s = tm.kick_seconds - stats0.kick_seconds;
+      const double predict_s = tm.predict_seconds - stats0.predict_seconds;
+      const double per_kick = 1e9 / (static_cast<double>(kicks) * static_cast<double>(o.N));
+      out["kicks"] = kicks;
+      out["kick_ns_per_particle"] = kick_s * per_kick;
+      out["predict_after_kick_ns_per_particle"] = predict_s * per_kick;
+      out["global_action_share_of_cpu"] = (kick_s + predict_s) / cpu;
     } else {
       out["kicks"] = heated.counters().global_actions;
     }

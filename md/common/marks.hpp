@@ -2,8 +2,9 @@
 // Marks of a run loop: the points at which a simulation leaves its event loop to do something
 // other than the next event. They are the stop condition (md/common/stop.hpp), the observers' next
 // requested samples (in tau, counted as collisions, or in t) and the thermostat's next global
-// action. The EDMD engine (md/edmd/engine.hpp) and the DSMC simulation (md/dsmc/) share them, so the
-// two solvers sample and stop at the same points by the same rules.
+// action. Every solver keeps them in a MarkSchedule (below): both event-driven schemes through
+// their frame (md/edmd/frame.hpp) and the DSMC simulation (md/dsmc/), so that all sample and stop
+// at the same points by the same rules.
 
 #include <algorithm>
 #include <cmath>
@@ -95,5 +96,59 @@ void sample_time_marks(const std::vector<Observer<D>*>& observers, double t, Vie
   }
   return false;
 }
+
+// What a run loop keeps besides its own state: the observers, the stop condition of the current
+// run and its next marks.
+template <int D>
+class MarkSchedule {
+ public:
+  void add_observer(Observer<D>& o) {
+    observers_.push_back(&o);
+    if (o.wants_collisions()) collision_observers_.push_back(&o);
+  }
+  void clear_observers() {
+    observers_.clear();
+    collision_observers_.clear();
+  }
+  [[nodiscard]] bool observes_collisions() const { return !collision_observers_.empty(); }
+  void notify(const CollisionEvent<D>& c) const {
+    for (auto* o : collision_observers_) o->on_collision(c);
+  }
+
+  void start(const StopCondition& stop) { stop_ = stop; }
+  [[nodiscard]] const StopCondition& stop() const { return stop_; }
+  // The next marks; `action_time` as in next_marks().
+  void refresh(std::size_t particles, double action_time) {
+    next_ = next_marks(stop_, observers_, particles, action_time);
+  }
+  [[nodiscard]] double time() const { return next_.time; }
+  [[nodiscard]] std::uint64_t collisions() const { return next_.collisions; }
+
+  // At a collision mark: samples every observer whose tau is reached; true when the run stops
+  // there (reason set). The caller refreshes the marks when it goes on.
+  template <class ViewAt>
+  [[nodiscard]] bool sample_at_collisions(std::uint64_t collisions, std::size_t particles, ViewAt&& view_at,
+                                          StopReason& reason) {
+    sample_tau_marks(observers_, collisions, particles, view_at);
+    return stops_at_collisions(stop_, collisions, particles, reason);
+  }
+  // At time t, after every event and action with time <= t: samples every observer whose time is
+  // reached; true when the run stops at t (reason set).
+  template <class ViewAt>
+  [[nodiscard]] bool sample_at_time(double t, ViewAt&& view_at, StopReason& reason) {
+    sample_time_marks(observers_, t, view_at);
+    if (stop_.time <= t) {
+      reason = StopReason::time;
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  std::vector<Observer<D>*> observers_;
+  std::vector<Observer<D>*> collision_observers_;
+  StopCondition stop_{};
+  RunMarks next_{};
+};
 
 }  // namespace haff::md

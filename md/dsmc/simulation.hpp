@@ -73,6 +73,7 @@ namespace haff::md::dsmc {
 
 // Book-keeping of the collision scheme beyond md::Counters (never reset by reset_clock()).
 struct SchemeStats {
+  static constexpr const char* scheme = "dsmc";
   std::uint64_t candidates = 0;       // candidate pairs tested
   std::uint64_t rate_changes = 0;     // candidate rate changed by a faster particle or more fast ones
   std::uint64_t bound_refreshes = 0;  // exact recomputations of the hard-sphere majorant
@@ -155,14 +156,8 @@ class Simulation {
   [[nodiscard]] Rule& rule() { return rule_; }
   [[nodiscard]] const Rule& rule() const { return rule_; }
 
-  void add_observer(Observer<D>& o) {
-    observers_.push_back(&o);
-    if (o.wants_collisions()) collision_observers_.push_back(&o);
-  }
-  void clear_observers() {
-    observers_.clear();
-    collision_observers_.clear();
-  }
+  void add_observer(Observer<D>& o) { marks_.add_observer(o); }
+  void clear_observers() { marks_.clear_observers(); }
 
   // --- inspection ----------------------------------------------------------------------------------
   // View of the current state (time(): the last collision or mark reached).
@@ -292,7 +287,7 @@ class Simulation {
     product_ = 1.0;
     set_threshold();
   }
-  void set_threshold() { threshold_ = time_mark_ < never ? std::exp(-rate_ * (time_mark_ - t_base_)) : 0.0; }
+  void set_threshold() { threshold_ = marks_.time() < never ? std::exp(-rate_ * (marks_.time() - t_base_)) : 0.0; }
   // The candidate rate for the current majorant. The pending candidate stays valid only while the
   // rate is unchanged, so a change restarts the process (restart_clock_at) at the current time.
   void set_rate() {
@@ -344,7 +339,7 @@ class Simulation {
   // so that stopping never changes the trajectory.
   bool next_candidate(StopReason& reason) {
     for (;;) {
-      if (at_rest_ && !(time_mark_ < never)) {
+      if (at_rest_ && !(marks_.time() < never)) {
         reason = StopReason::no_more_events;
         return true;
       }
@@ -386,9 +381,7 @@ class Simulation {
     if constexpr (Thermostat::has_global_actions) action = thermo_.next_global_time();
     if constexpr (Thermostat::has_particle_events)
       if (!heap_.empty()) action = std::min(action, heap_.front().first);
-    const RunMarks m = next_marks(stop_, observers_, n_, action);
-    time_mark_ = m.time;
-    collision_mark_ = m.collisions;
+    marks_.refresh(n_, action);
     set_threshold();
   }
 
@@ -423,7 +416,7 @@ class Simulation {
   double rate_ = 0.0;
   double t_base_ = 0.0;
   double product_ = 1.0;
-  double threshold_ = 0.0;  // exp(-rate_ (time_mark_ - t_base_))
+  double threshold_ = 0.0;  // exp(-rate_ (next time mark - t_base_))
   double now_ = 0.0;
   bool pending_beyond_mark_ = false;  // product_ holds a drawn candidate not yet tested
   bool at_rest_ = false;              // the candidate rate is zero
@@ -452,11 +445,7 @@ class Simulation {
   // Per-particle thermostat events: a binary min-heap of (time, particle), one entry per particle.
   std::vector<std::pair<double, std::uint32_t>> heap_;
 
-  std::vector<Observer<D>*> observers_;
-  std::vector<Observer<D>*> collision_observers_;
-  StopCondition stop_{};
-  double time_mark_ = never;
-  std::uint64_t collision_mark_ = std::numeric_limits<std::uint64_t>::max();
+  MarkSchedule<D> marks_;
 };
 
 }  // namespace haff::md::dsmc

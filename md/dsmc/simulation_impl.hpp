@@ -13,15 +13,15 @@ namespace haff::md::dsmc {
 
 template <int D, class Kernel, class Thermostat, class Rule>
 RunResult Simulation<D, Kernel, Thermostat, Rule>::run(const StopCondition& stop) {
-  stop_ = stop;
+  marks_.start(stop);
   refresh_marks();
   StopReason reason{};
-  if (ctr_.collisions >= collision_mark_ && on_collision_mark(reason)) return {reason};
-  if (time_mark_ <= now_) {
+  if (ctr_.collisions >= marks_.collisions() && on_collision_mark(reason)) return {reason};
+  if (marks_.time() <= now_) {
     bool restarted = false;
     if (on_time_mark(reason, restarted)) return {reason};
   }
-  if (ctr_.events >= stop_.events) return {StopReason::events};
+  if (ctr_.events >= stop.events) return {StopReason::events};
   for (;;) {
     if (next_candidate(reason)) return {reason};
     ++ctr_.events;
@@ -64,12 +64,12 @@ RunResult Simulation<D, Kernel, Thermostat, Rule>::run(const StopCondition& stop
     }
     if (accept) {
       collide(i, j, g, g2);
-      if (ctr_.collisions >= collision_mark_) {
+      if (ctr_.collisions >= marks_.collisions()) {
         now_ = candidate_time();
         if (on_collision_mark(reason)) return {reason};
       }
     }
-    if (ctr_.events >= stop_.events) {
+    if (ctr_.events >= stop.events) {
       now_ = candidate_time();
       return {StopReason::events};
     }
@@ -79,7 +79,7 @@ RunResult Simulation<D, Kernel, Thermostat, Rule>::run(const StopCondition& stop
 template <int D, class Kernel, class Thermostat, class Rule>
 void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2) {
   const Impact<D> imp = Kernel::sample(g, g2, rng_);
-  const bool observed = !collision_observers_.empty();
+  const bool observed = marks_.observes_collisions();
   if (p_.track_positions || observed || reads_collision_time<Rule>()) {
     now_ = candidate_time();
     if (p_.track_positions) {
@@ -143,7 +143,7 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
       c.separation[k] = gn > 0.0 ? -p_.sigma * imp.gn_n[k] / gn : 0.0;
       c.impulse[k] = impulse[k];
     }
-    for (auto* o : collision_observers_) o->on_collision(c);
+    marks_.notify(c);
   }
   if constexpr (Kernel::rate_depends_on_g) {
     bool restart = majorant_.template update<D>(q_, i);
@@ -159,8 +159,9 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
 
 template <int D, class Kernel, class Thermostat, class Rule>
 bool Simulation<D, Kernel, Thermostat, Rule>::on_collision_mark(StopReason& reason) {
-  sample_tau_marks(observers_, ctr_.collisions, n_, [&] { return view_at(now_); });
-  if (stops_at_collisions(stop_, ctr_.collisions, n_, reason)) return true;
+  if (marks_.sample_at_collisions(
+          ctr_.collisions, n_, [&] { return view_at(now_); }, reason))
+    return true;
   refresh_marks();
   return false;
 }
@@ -169,7 +170,7 @@ template <int D, class Kernel, class Thermostat, class Rule>
 bool Simulation<D, Kernel, Thermostat, Rule>::on_time_mark(StopReason& reason, bool& restarted) {
   // Order at one instant, as in the engine: particle events, the thermostat's global action,
   // samples, stop.
-  const double t = std::max(time_mark_, now_);
+  const double t = std::max(marks_.time(), now_);
   now_ = t;
   bool rate_changed = false;
   if constexpr (Thermostat::has_particle_events) particle_kicks_until(t, rate_changed);
@@ -183,11 +184,9 @@ bool Simulation<D, Kernel, Thermostat, Rule>::on_time_mark(StopReason& reason, b
     restart_clock_at(t);
     restarted = true;
   }
-  sample_time_marks(observers_, t, [&] { return view_at(t); });
-  if (stop_.time <= t) {
-    reason = StopReason::time;
+  if (marks_.sample_at_time(
+          t, [&] { return view_at(t); }, reason))
     return true;
-  }
   refresh_marks();
   return false;
 }

@@ -15,7 +15,9 @@
 //
 // The engine is a template on the dimension, the collision rule (md/rules/) and the thermostat
 // (md/thermostats/): the hot loop has no virtual calls. Observers (md/observers/) are called
-// only at their sample points. md/edmd/engine.cpp instantiates the standard combinations.
+// only at their sample points. md/edmd/engine.cpp instantiates the standard combinations. The
+// frame around the event loop (marks, observers, collapse, checkpoint header, the loop itself) is
+// the windowed scheme's too (md/edmd/frame.hpp); the collision law is md/rules/collision_law.hpp.
 
 #include <algorithm>
 #include <array>
@@ -35,7 +37,6 @@
 #include "md/common/cpu_time.hpp"
 #include "md/common/huge_buffer.hpp"
 #include "md/common/initial_state.hpp"
-#include "md/common/marks.hpp"
 #include "md/common/observer.hpp"
 #include "md/common/permute.hpp"
 #include "md/common/state_arrays.hpp"
@@ -44,46 +45,35 @@
 #include "md/common/view.hpp"
 #include "md/edmd/calendar.hpp"
 #include "md/edmd/cells.hpp"
-#include "md/edmd/collapse.hpp"
+#include "md/edmd/frame.hpp"
 #include "md/edmd/options.hpp"
 #include "md/edmd/particles.hpp"
 #include "md/edmd/predict.hpp"
 #include "md/rules/collision_law.hpp"
-#include "md/rules/rule.hpp"
 #include "md/thermostats/none.hpp"
-#include "md/thermostats/thermostat.hpp"
 
 namespace haff::md {
 
-// CPU time of global thermostat actions: the kick itself (positions brought up to date, velocities
-// kicked, centre of mass removed) and the prediction of every particle's events that follows.
-struct GlobalActionTiming {
-  std::uint64_t global_actions = 0;
+// What the cell scheme reports beyond md::Counters (scheme_stats()): its grid and the CPU time of
+// global thermostat actions, the kick itself (positions brought up to date, velocities kicked,
+// centre of mass summed) and the prediction of every particle's events that follows. Not part of
+// the saved state.
+struct CellSchemeStats {
+  static constexpr const char* scheme = "cells";
+  double cell_edge = 0.0;
+  std::uint64_t timed_global_actions = 0;
   double kick_seconds = 0.0;
   double predict_seconds = 0.0;
 };
 
 template <int D, class Rule, class Thermostat = NoThermostat<D>>
-class Engine {
-  static_assert(CollisionRule<Rule>, "Rule must model md::CollisionRule (md/rules/rule.hpp)");
-  static_assert(ThermostatFor<Thermostat, D>,
-                "Thermostat must model md::ThermostatFor (md/thermostats/thermostat.hpp)");
+class Engine : public EventFrame<D, Rule, Thermostat> {
+  using Frame = EventFrame<D, Rule, Thermostat>;
+  friend Frame;
 
  public:
-  using rule_type = Rule;
-  using thermostat_type = Thermostat;
-  static constexpr int dimension = D;
-
   Engine(const InitialState<D>& init, Rule rule, Thermostat thermostat = {}, EngineOptions options = {})
-      : box_(init.box),
-        sigma_(init.sigma),
-        sigma2_(init.sigma * init.sigma),
-        mass_(init.mass),
-        n_(init.positions.size()),
-        rule_(std::move(rule)),
-        thermo_(std::move(thermostat)),
-        options_(options) {
-    validate_initial(init);
+      : Frame(init, std::move(rule), std::move(thermostat), options, std::size_t{1} << 31, "cells") {
     allocate();
     for (std::size_t i = 0; i < n_; ++i) {
       Particle<D>& q = hot(i);
@@ -97,10 +87,7 @@ class Engine {
     }
     rule_.resize(n_);
     rebuild_cell_lists();
-    const OverlapReport o = check_overlaps();
-    if (o.overlapping)
-      throw std::invalid_argument(fmt::format("initial state: particles {} and {} overlap (distance {} < sigma {})",
-                                              o.id_i, o.id_j, o.min_distance, sigma_));
+    this->reject_overlap(check_overlaps());
     next_reorder_ = reorder_interval();
     predict_all();
   }
@@ -108,12 +95,12 @@ class Engine {
   // Restores an engine saved by save_state(); the rule and thermostat objects are overwritten by
   // their saved state. Continues bit for bit where the saved engine stood.
   Engine(const StateArrays& s, Rule rule, Thermostat thermostat = {}, EngineOptions options = {})
-      : rule_(std::move(rule)), thermo_(std::move(thermostat)), options_(options) {
+      : Frame(std::move(rule), std::move(thermostat), options) {
     load_state(s);
   }
 
   // --- running -----------------------------------------------------------------------------------
-  RunResult run(const StopCondition& stop);
+  RunResult run(const StopCondition& stop) { return this->run_events(*this, stop); }
 
   // Starts the production clock: t and tau (and all counters) restart from 0, all stored times
   // shift by -t. The paper's protocol calls this after the elastic equilibration.
@@ -128,35 +115,14 @@ class Engine {
     refresh_horizon_and_repredict();
   }
 
-  // The rule may be changed between runs (e.g. r = 1 for equilibration, then r): predictions do
-  // not depend on it.
-  Rule& rule() { return rule_; }
-  const Rule& rule() const { return rule_; }
-  const Thermostat& thermostat() const { return thermo_; }
-
-  void add_observer(Observer<D>& o) {
-    observers_.push_back(&o);
-    if (o.wants_collisions()) collision_observers_.push_back(&o);
-  }
-  void clear_observers() {
-    observers_.clear();
-    collision_observers_.clear();
-  }
-
-  // --- inspection ----------------------------------------------------------------------------------
+  // --- inspection (the rest is the frame's) --------------------------------------------------------
   [[nodiscard]] View<D> view() const { return view_at(now_); }
-  [[nodiscard]] std::size_t size() const { return n_; }
-  [[nodiscard]] double time() const { return now_; }
-  [[nodiscard]] double tau() const { return 2.0 * static_cast<double>(ctr_.collisions) / static_cast<double>(n_); }
-  [[nodiscard]] const Counters& counters() const { return ctr_; }
-  [[nodiscard]] const Box<D>& box() const { return box_; }
   [[nodiscard]] const CellGrid<D>& grid() const { return grid_; }
-  [[nodiscard]] double sigma() const { return sigma_; }
-  [[nodiscard]] double mass() const { return mass_; }
-  [[nodiscard]] std::uint64_t total_events() const { return total_events_; }
-  // CPU time spent in global thermostat actions (not part of the saved state).
-  [[nodiscard]] const GlobalActionTiming& global_action_timing() const { return timing_; }
-  void reset_global_action_timing() { timing_ = {}; }
+  [[nodiscard]] CellSchemeStats scheme_stats() const {
+    CellSchemeStats s = timing_;
+    s.cell_edge = grid_.edge[0];
+    return s;
+  }
   // Bytes held by the per-particle and per-cell arrays.
   [[nodiscard]] std::size_t memory_bytes() const;
 
@@ -168,22 +134,29 @@ class Engine {
   [[nodiscard]] StateArrays save_state() const;
 
  private:
-  // ------------------------------------------------------------------------------------------------
-  void validate_initial(const InitialState<D>& init) {
-    if (init.positions.size() != init.velocities.size())
-      throw std::invalid_argument("initial state: positions and velocities differ in number");
-    if (n_ < 2) throw std::invalid_argument(fmt::format("the particle number N must be at least 2, got {}", n_));
-    if (n_ >= (std::size_t{1} << 31)) throw std::invalid_argument("the particle number N must be below 2^31");
-    if (!(sigma_ > 0.0))
-      throw std::invalid_argument(fmt::format("the diameter sigma must be positive, got {}", sigma_));
-    if (!(mass_ > 0.0)) throw std::invalid_argument(fmt::format("the mass m must be positive, got {}", mass_));
-    for (const auto& v : init.velocities)
-      for (double c : v)
-        if (!std::isfinite(c)) throw std::invalid_argument("initial state: a velocity is not finite");
-    for (const auto& x : init.positions)
-      for (double c : x)
-        if (!std::isfinite(c)) throw std::invalid_argument("initial state: a position is not finite");
+  using Frame::box_, Frame::sigma_, Frame::sigma2_, Frame::mass_, Frame::n_, Frame::rule_, Frame::thermo_,
+      Frame::options_, Frame::now_, Frame::ctr_, Frame::total_events_, Frame::collapse_, Frame::marks_;
+
+  // --- the frame's hooks (md/edmd/frame.hpp) ----------------------------------------------------------
+  [[nodiscard]] NextEvent next_event() {
+    const std::uint32_t i = queue_.top();
+    if (i == Calendar<BlockLinks>::none) return {};
+    return {i, slot(i).time};
   }
+  void process(const NextEvent& e) {
+    queue_.pop();
+    // Memory latency dominates at large N: start fetching the particles of the next events.
+    queue_.upcoming(3, [&](std::uint32_t j) { prefetch(&blk_[j].hot); });
+    dispatch(e.particle, e.time);
+  }
+  void after_event() {
+    if (total_events_ >= next_reorder_) reorder();
+  }
+  void on_empty() {}  // never called: nothing comes before `never`
+  [[nodiscard]] std::uint32_t id(std::uint32_t i) const { return blk_[i].slot.id; }
+  [[nodiscard]] std::uint32_t partner(std::uint32_t i) const { return slot(i).partner; }
+
+  // ------------------------------------------------------------------------------------------------
 
   void allocate() {
     const double density = static_cast<double>(n_) / box_.volume();
@@ -194,9 +167,7 @@ class Engine {
     image_.assign(n_, std::array<std::int32_t, D>{});
     queue_ = Calendar<BlockLinks>(BlockLinks{blk_.data()}, static_cast<std::uint32_t>(n_));
     head_.assign(static_cast<std::size_t>(grid_.total()), -1);
-    collapse_.block = options_.collapse_block;
-    collapse_.ratio = options_.collapse_ratio;
-    collapse_.reset(now_);
+    this->configure_collapse();
   }
 
   [[nodiscard]] std::uint64_t reorder_interval() const {
@@ -621,11 +592,11 @@ class Engine {
       horizon_ = never;
     }
     predict_all();
-    refresh_marks();
+    this->refresh_marks();
   }
 
   // --- events ----------------------------------------------------------------------------------------
-  void process(std::uint32_t i, double t) {
+  void dispatch(std::uint32_t i, double t) {
     now_ = t;
     ++ctr_.events;
     ++total_events_;
@@ -655,8 +626,7 @@ class Engine {
   }
 
   void collide(std::uint32_t i, std::uint32_t j) {
-    if (collapse_.on_collision(now_, now_ - hot(i).t, now_ - hot(j).t))
-      throw InelasticCollapse(collapse_.instant(now_, blk_[i].slot.id, blk_[j].slot.id));
+    if (collapse_.on_collision(now_, now_ - hot(i).t, now_ - hot(j).t)) this->throw_instant_collapse(id(i), id(j));
     sync(i, now_);
     sync(j, now_);
     Particle<D>& a = hot(i);
@@ -678,16 +648,7 @@ class Engine {
     const CollisionOutcome<D> c = collide_pair<D>(rule_, i, j, now_, r, r2, bn, a.v, b.v, mass_);
     ++a.count;
     ++b.count;
-    ++ctr_.collisions;
-    ctr_.virial -= mass_ * c.f * r2;
-    ctr_.energy_loss += c.loss;
-    if (!collision_observers_.empty()) {
-      CollisionEvent<D> event{now_, i, j, blk_[i].slot.id, blk_[j].slot.id, r, {}, c.restitution, c.loss};
-      for (int k = 0; k < D; ++k) event.impulse[k] = -mass_ * c.f * r[k];
-      if constexpr (ContactRule<Rule, D>)
-        for (int k = 0; k < D; ++k) event.impulse[k] += mass_ * c.tangential[k];
-      for (auto* o : collision_observers_) o->on_collision(event);
-    }
+    this->record_collision(i, j, r, r2, c, [&](std::uint32_t k) { return id(k); });
     predict(i, j);
     predict(j, i);
     schedule(i);
@@ -845,7 +806,7 @@ class Engine {
     // thermostat leaves some particles alone; it is rebuilt in the prediction's last pass.
     queue_.reset(now_, measured_rate_ > 0.0 ? 2.0 / measured_rate_ : queue_.bucket_width());
     predict_all_pairs(&mean, true);
-    ++timing_.global_actions;
+    ++timing_.timed_global_actions;
     timing_.kick_seconds += cpu1 - cpu0;
     timing_.predict_seconds += thread_cpu_seconds() - cpu1;
   }
@@ -853,25 +814,9 @@ class Engine {
   // Sorts the particle arrays by cell (counting sort, stable within a cell) for memory locality.
   void reorder(bool rebuild_calendar = true);
 
-  // --- marks (stop conditions, observer samples, thermostat actions) ----------------------------
-  // md/common/marks.hpp: the same marks as the DSMC simulation's.
-  void refresh_marks() {
-    double action = never;
-    if constexpr (Thermostat::has_global_actions) action = thermo_.next_global_time();
-    const RunMarks m = next_marks(stop_, observers_, n_, action);
-    time_mark_ = m.time;
-    collision_mark_ = m.collisions;
-  }
-  // Samples the observers whose tau mark is reached; true when the run must stop.
-  bool on_collision_mark(StopReason& reason);
-  bool on_time_mark(double t, StopReason& reason);
-
   void load_state(const StateArrays& s);
 
   // ------------------------------------------------------------------------------------------------
-  Box<D> box_{};
-  double sigma_ = 1.0, sigma2_ = 1.0, mass_ = 1.0;
-  std::size_t n_ = 0;
   CellGrid<D> grid_{};
   std::array<std::int32_t, D> stride_{};  // linear-index stride of each axis
   std::array<std::vector<Axis>, D> axis_table_;
@@ -887,28 +832,15 @@ class Engine {
   };
   std::vector<std::array<std::int32_t, D>> image_;  // periodic images crossed, for unwrapped positions
   Calendar<BlockLinks> queue_;
-  Rule rule_;
-  Thermostat thermo_;
-  EngineOptions options_;
 
-  double now_ = 0.0;
-  double horizon_ = never;  // predictions beyond it are not needed (next global thermostat action)
-  Counters ctr_;
-  std::uint64_t total_events_ = 0;  // never reset: schedules reorders
-  std::uint64_t next_reorder_ = 0;
+  double horizon_ = never;          // predictions beyond it are not needed (next global thermostat action)
+  std::uint64_t next_reorder_ = 0;  // in total events
   double last_reorder_time_ = 0.0;
-  std::uint64_t next_overlap_check_ = 0;
-  CollapseDetector collapse_;
   double measured_rate_ = 0.0;
   double last_global_time_ = 0.0;
   std::uint64_t events_at_last_global_ = 0;
 
-  GlobalActionTiming timing_{};
-  std::vector<Observer<D>*> observers_;
-  std::vector<Observer<D>*> collision_observers_;
-  StopCondition stop_{};
-  double time_mark_ = never;
-  std::uint64_t collision_mark_ = std::numeric_limits<std::uint64_t>::max();
+  CellSchemeStats timing_{};  // the CPU times of scheme_stats()
 };
 
 }  // namespace haff::md

@@ -1,77 +1,12 @@
 #pragma once
-// Out-of-line members of Engine (md/edmd/engine.hpp): the run loop, clock reset, reordering, the
-// overlap checker and checkpoint state. Included by engine.hpp; do not include directly.
+// Out-of-line members of Engine (md/edmd/engine.hpp): clock reset, reordering, the overlap checker
+// and checkpoint state. Included by engine.hpp; do not include directly.
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace haff::md {
-
-template <int D, class Rule, class Thermostat>
-RunResult Engine<D, Rule, Thermostat>::run(const StopCondition& stop) {
-  stop_ = stop;
-  refresh_marks();
-  StopReason reason{};
-  if (ctr_.collisions >= collision_mark_ && on_collision_mark(reason)) return {reason};
-  if (time_mark_ <= now_ && on_time_mark(now_, reason)) return {reason};
-  if (ctr_.events >= stop_.events) return {StopReason::events};
-  for (;;) {
-    const std::uint32_t i = queue_.top();
-    const double t = i == Calendar<BlockLinks>::none ? never : slot(i).time;
-    if (t > time_mark_ || i == Calendar<BlockLinks>::none) {
-      if (time_mark_ == never) return {StopReason::no_more_events};
-      if (on_time_mark(time_mark_, reason)) return {reason};
-      continue;
-    }
-    queue_.pop();
-    // Memory latency dominates at large N: start fetching the particles of the next events.
-    queue_.upcoming(3, [&](std::uint32_t j) { prefetch(&blk_[j].hot); });
-    process(i, t);
-    // Book-keeping first, so that stopping after this event leaves the state an uninterrupted run
-    // has at this point.
-    if (collapse_.on_event(t, n_)) {
-      const std::uint32_t partner = slot(i).partner;
-      throw InelasticCollapse(
-          collapse_.pile_up(t, blk_[i].slot.id, partner == no_particle ? no_particle : blk_[partner].slot.id));
-    }
-    if (total_events_ >= next_reorder_) reorder();
-    if (options_.overlap_check_every != 0 && total_events_ >= next_overlap_check_) {
-      next_overlap_check_ = total_events_ + options_.overlap_check_every;
-      const OverlapReport o = check_overlaps();
-      if (o.overlapping)
-        throw std::logic_error(fmt::format("overlap check after {} events: particles {} and {} at distance {} < {}",
-                                           total_events_, o.id_i, o.id_j, o.min_distance, sigma_));
-    }
-    if (ctr_.collisions >= collision_mark_ && on_collision_mark(reason)) return {reason};
-    if (ctr_.events >= stop_.events) return {StopReason::events};
-  }
-}
-
-template <int D, class Rule, class Thermostat>
-bool Engine<D, Rule, Thermostat>::on_collision_mark(StopReason& reason) {
-  sample_tau_marks(observers_, ctr_.collisions, n_, [&] { return view_at(now_); });
-  if (stops_at_collisions(stop_, ctr_.collisions, n_, reason)) return true;
-  refresh_marks();
-  return false;
-}
-
-template <int D, class Rule, class Thermostat>
-bool Engine<D, Rule, Thermostat>::on_time_mark(double t, StopReason& reason) {
-  // Order at one instant: particle events (already done), thermostat action, samples, stop.
-  t = std::max(t, now_);
-  now_ = t;
-  if constexpr (Thermostat::has_global_actions) {
-    if (thermo_.next_global_time() <= t) global_action(t);
-  }
-  sample_time_marks(observers_, t, [&] { return view_at(t); });
-  if (stop_.time <= t) {
-    reason = StopReason::time;
-    return true;
-  }
-  refresh_marks();
-  return false;
-}
 
 template <int D, class Rule, class Thermostat>
 void Engine<D, Rule, Thermostat>::reset_clock() {
@@ -81,14 +16,10 @@ void Engine<D, Rule, Thermostat>::reset_clock() {
     slot(i).collision -= t0;
     slot(i).crossing -= t0;
   }
-  rule_.shift_time(t0);
-  thermo_.shift_time(t0);
   horizon_ -= t0;
   last_global_time_ -= t0;
   last_reorder_time_ -= t0;
-  now_ = 0.0;
-  ctr_ = Counters{};
-  collapse_.reset(0.0);
+  this->reset_frame_clock();
   rebuild_queue();
 }
 
@@ -176,23 +107,15 @@ std::size_t Engine<D, Rule, Thermostat>::memory_bytes() const {
 template <int D, class Rule, class Thermostat>
 StateArrays Engine<D, Rule, Thermostat>::save_state() const {
   StateArrays s;
-  s.put_scalar("engine/dimension", std::int64_t{D});
-  s.put_scalar("engine/N", static_cast<std::uint64_t>(n_));
-  s.put("engine/box", std::vector<double>(box_.edge.begin(), box_.edge.end()));
-  s.put_scalar("engine/sigma", sigma_);
-  s.put_scalar("engine/mass", mass_);
+  this->save_frame(s);
   s.put("engine/cells", std::vector<std::int64_t>(grid_.count.begin(), grid_.count.end()));
-  s.put_scalar("engine/time", now_);
   s.put_scalar("engine/horizon", horizon_);
-  s.put_scalar("engine/total_events", total_events_);
   s.put_scalar("engine/next_reorder", next_reorder_);
   s.put_scalar("engine/last_reorder_time", last_reorder_time_);
   s.put_scalar("engine/reorder_events_per_particle", options_.reorder_events_per_particle);
   s.put_scalar("engine/measured_rate", measured_rate_);
   s.put_scalar("engine/last_global_time", last_global_time_);
   s.put_scalar("engine/events_at_last_global", events_at_last_global_);
-  s.put("engine/collapse", collapse_.saved());
-  save_counters(s, "engine", ctr_);
 
   std::vector<double> x(n_ * D), v(n_ * D), t(n_), coll(n_), cross(n_);
   std::vector<std::uint64_t> id(n_), count(n_), partner_count(n_);
@@ -236,14 +159,7 @@ StateArrays Engine<D, Rule, Thermostat>::save_state() const {
 
 template <int D, class Rule, class Thermostat>
 void Engine<D, Rule, Thermostat>::load_state(const StateArrays& s) {
-  if (s.scalar<std::int64_t>("engine/dimension") != D)
-    throw std::runtime_error("checkpoint: engine/dimension does not match this engine");
-  n_ = static_cast<std::size_t>(s.scalar<std::uint64_t>("engine/N"));
-  const auto& boxv = s.get<double>("engine/box", D);
-  for (int k = 0; k < D; ++k) box_.edge[k] = boxv[k];
-  sigma_ = s.scalar<double>("engine/sigma");
-  sigma2_ = sigma_ * sigma_;
-  mass_ = s.scalar<double>("engine/mass");
+  this->load_frame_system(s);
   options_.reorder_events_per_particle = s.scalar<double>("engine/reorder_events_per_particle");
   const auto& cells = s.get<std::int64_t>("engine/cells", D);
   // Reproduce the saved grid exactly: its edge is L / count.
@@ -257,16 +173,13 @@ void Engine<D, Rule, Thermostat>::load_state(const StateArrays& s) {
     }
   build_axis_tables();
   head_.assign(static_cast<std::size_t>(grid_.total()), -1);
-  now_ = s.scalar<double>("engine/time");
+  this->load_frame_clock(s);
   horizon_ = s.scalar<double>("engine/horizon");
-  total_events_ = s.scalar<std::uint64_t>("engine/total_events");
   next_reorder_ = s.scalar<std::uint64_t>("engine/next_reorder");
   last_reorder_time_ = s.scalar<double>("engine/last_reorder_time");
   measured_rate_ = s.scalar<double>("engine/measured_rate");
   last_global_time_ = s.scalar<double>("engine/last_global_time");
   events_at_last_global_ = s.scalar<std::uint64_t>("engine/events_at_last_global");
-  collapse_.restore(s.get<double>("engine/collapse", 6));
-  ctr_ = load_counters(s, "engine");
 
   const auto& x = s.get<double>("particles/position", n_, D);
   const auto& v = s.get<double>("particles/velocity", n_, D);

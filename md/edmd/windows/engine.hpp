@@ -20,8 +20,10 @@
 // the same order with bit-identical times (tests/md/edmd/windows/).
 //
 // The interface is the cell engine's (construction from an InitialState, run(stop), reset_clock(),
-// start/stop_thermostat(), observers, view(), counters(), save/load state), so the run driver
-// uses either.
+// start/stop_thermostat(), observers, view(), counters(), scheme_stats(), save/load state), so the
+// run driver uses either: both run in the same frame (md/edmd/frame.hpp: the event loop, marks,
+// observers, collapse detection, checkpoint header) and apply the same collision law
+// (md/rules/collision_law.hpp).
 
 #include <algorithm>
 #include <array>
@@ -37,7 +39,9 @@
 
 #include "md/common/box.hpp"
 #include "md/common/counters.hpp"
-#include "md/common/marks.hpp"
+#include "md/common/cpu_time.hpp"
+#include "md/common/huge_buffer.hpp"
+#include "md/common/initial_state.hpp"
 #include "md/common/observer.hpp"
 #include "md/common/permute.hpp"
 #include "md/common/state_arrays.hpp"
@@ -45,8 +49,8 @@
 #include "md/common/vec.hpp"
 #include "md/common/view.hpp"
 #include "md/edmd/calendar.hpp"
-#include "md/edmd/collapse.hpp"
-#include "md/edmd/engine.hpp"
+#include "md/edmd/frame.hpp"
+#include "md/edmd/options.hpp"
 #include "md/edmd/windows/pair_arithmetic.hpp"
 #include "md/edmd/windows/pair_filter.hpp"
 #include "md/edmd/windows/swept_grid.hpp"
@@ -71,24 +75,29 @@ struct WindowOptions {
   double max_overflow_per_particle = 8.0;
 };
 
-template <int D, class Rule, class Thermostat = NoThermostat<D>>
-class Engine {
- public:
-  using rule_type = Rule;
-  using thermostat_type = Thermostat;
-  static constexpr int dimension = D;
+// What the windowed scheme reports beyond md::Counters (scheme_stats()). Saved with the state
+// except the CPU time.
+struct WindowSchemeStats {
+  static constexpr const char* scheme = "windows";
+  double cell_edge = 0.0;
+  std::uint64_t windows = 0;       // windows started so far
+  double window_length = 0.0;      // the current window's
+  std::uint64_t reboxes = 0;       // re-box events so far
+  std::uint64_t pair_tests = 0;    // exact contact-time solves
+  std::uint64_t filter_tests = 0;  // candidate pairs put to the filter before them
+  double rebuild_seconds = 0.0;    // CPU time of window starts
+};
 
+template <int D, class Rule, class Thermostat = NoThermostat<D>>
+class Engine : public EventFrame<D, Rule, Thermostat> {
+  using Frame = EventFrame<D, Rule, Thermostat>;
+  friend Frame;
+
+ public:
   Engine(const InitialState<D>& init, Rule rule, Thermostat thermostat = {}, EngineOptions options = {},
          WindowOptions windows = {})
-      : box_(init.box),
-        sigma_(init.sigma),
-        mass_(init.mass),
-        n_(init.positions.size()),
-        rule_(std::move(rule)),
-        thermo_(std::move(thermostat)),
-        options_(options),
+      : Frame(init, std::move(rule), std::move(thermostat), options, grid_entry::max_particles, "windows"),
         wopt_(windows) {
-    validate_initial(init);
     allocate();
     for (std::size_t i = 0; i < n_; ++i) {
       Body<D>& b = bodies_[i];
@@ -99,21 +108,18 @@ class Engine {
       ids_[i] = static_cast<std::uint32_t>(i);
     }
     rule_.resize(n_);
-    const OverlapReport o = check_overlaps();
-    if (o.overlapping)
-      throw std::invalid_argument(fmt::format("initial state: particles {} and {} overlap (distance {} < sigma {})",
-                                              o.id_i, o.id_j, o.min_distance, sigma_));
+    this->reject_overlap(check_overlaps());
     start_window(now_);
   }
 
   Engine(const StateArrays& s, Rule rule, Thermostat thermostat = {}, EngineOptions options = {},
          WindowOptions windows = {})
-      : rule_(std::move(rule)), thermo_(std::move(thermostat)), options_(options), wopt_(windows) {
+      : Frame(std::move(rule), std::move(thermostat), options), wopt_(windows) {
     load_state(s);
   }
 
   // --- running -----------------------------------------------------------------------------------
-  RunResult run(const StopCondition& stop);
+  RunResult run(const StopCondition& stop) { return this->run_events(*this, stop); }
   void reset_clock();
   void start_thermostat() {
     thermo_.start(now_, ids_);
@@ -123,39 +129,13 @@ class Engine {
     thermo_.stop();
     start_window(now_);
   }
-  Rule& rule() { return rule_; }
-  const Rule& rule() const { return rule_; }
-  const Thermostat& thermostat() const { return thermo_; }
-
-  void add_observer(Observer<D>& o) {
-    observers_.push_back(&o);
-    if (o.wants_collisions()) collision_observers_.push_back(&o);
-  }
-  void clear_observers() {
-    observers_.clear();
-    collision_observers_.clear();
-  }
-
-  // --- inspection ----------------------------------------------------------------------------------
+  // --- inspection (the rest is the frame's) --------------------------------------------------------
   [[nodiscard]] View<D> view() const { return view_at(now_); }
-  [[nodiscard]] std::size_t size() const { return n_; }
-  [[nodiscard]] double time() const { return now_; }
-  [[nodiscard]] double tau() const { return 2.0 * static_cast<double>(ctr_.collisions) / static_cast<double>(n_); }
-  [[nodiscard]] const Counters& counters() const { return ctr_; }
-  [[nodiscard]] const Box<D>& box() const { return box_; }
-  [[nodiscard]] double sigma() const { return sigma_; }
-  [[nodiscard]] double mass() const { return mass_; }
-  [[nodiscard]] std::uint64_t total_events() const { return total_events_; }
   [[nodiscard]] const SweptGrid<D>& swept_grid() const { return grid_; }
-  [[nodiscard]] double cell_edge() const { return grid_.edge()[0]; }
-  // Windows started so far, the current window's length, and the re-box events so far.
-  [[nodiscard]] std::uint64_t windows_started() const { return windows_; }
-  [[nodiscard]] double window_length() const { return window_end_ - window_start_; }
-  [[nodiscard]] std::uint64_t reboxes() const { return reboxes_; }
-  // Exact contact-time solves, and the candidate pairs put to the filter before them.
-  [[nodiscard]] std::uint64_t pair_tests() const { return pair_tests_; }
-  [[nodiscard]] std::uint64_t filter_tests() const { return filter_tests_; }
-  [[nodiscard]] double rebuild_seconds() const { return rebuild_seconds_; }
+  [[nodiscard]] WindowSchemeStats scheme_stats() const {
+    return {grid_.edge()[0], windows_,        window_end_ - window_start_, reboxes_, pair_tests_,
+            filter_tests_,   rebuild_seconds_};
+  }
   [[nodiscard]] std::size_t memory_bytes() const;
   [[nodiscard]] OverlapReport check_overlaps(double tolerance = 1e-10) const;
 
@@ -182,23 +162,27 @@ class Engine {
     std::int32_t& bucket(std::uint32_t i) { return s[i].calendar_bucket; }
   };
 
-  void validate_initial(const InitialState<D>& init) {
-    if (init.positions.size() != init.velocities.size())
-      throw std::invalid_argument("initial state: positions and velocities differ in number");
-    if (n_ < 2) throw std::invalid_argument(fmt::format("the particle number N must be at least 2, got {}", n_));
-    if (n_ >= grid_entry::max_particles)
-      throw std::invalid_argument(
-          fmt::format("the particle number N must be below {} for the windowed engine", grid_entry::max_particles));
-    if (!(sigma_ > 0.0))
-      throw std::invalid_argument(fmt::format("the diameter sigma must be positive, got {}", sigma_));
-    if (!(mass_ > 0.0)) throw std::invalid_argument(fmt::format("the mass m must be positive, got {}", mass_));
-    for (const auto& v : init.velocities)
-      for (double c : v)
-        if (!std::isfinite(c)) throw std::invalid_argument("initial state: a velocity is not finite");
-    for (const auto& x : init.positions)
-      for (double c : x)
-        if (!std::isfinite(c)) throw std::invalid_argument("initial state: a position is not finite");
+  using Frame::box_, Frame::sigma_, Frame::sigma2_, Frame::mass_, Frame::n_, Frame::rule_, Frame::thermo_,
+      Frame::options_, Frame::now_, Frame::ctr_, Frame::total_events_, Frame::collapse_, Frame::marks_;
+
+  // --- the frame's hooks (md/edmd/frame.hpp) ----------------------------------------------------------
+  // With the window's calendar empty, nothing comes before the window's end.
+  [[nodiscard]] NextEvent next_event() {
+    const std::uint32_t i = queue_.top();
+    if (i == Calendar<SlotLinks>::none) return {no_particle, window_end_};
+    return {i, slots_[i].key};
   }
+  void process(const NextEvent& e) {
+    queue_.pop();
+    dispatch(e.particle, e.time);
+  }
+  // Dead overflow entries pile up where particles collide often (clusters): start afresh.
+  void after_event() {
+    if (grid_.overflow_entries() > overflow_limit_) start_window(now_);
+  }
+  void on_empty() { start_window(window_end_); }
+  [[nodiscard]] std::uint32_t id(std::uint32_t i) const { return ids_[i]; }
+  [[nodiscard]] std::uint32_t partner(std::uint32_t i) const { return slots_[i].partner; }
 
   [[nodiscard]] double number_density() const { return static_cast<double>(n_) / box_.volume(); }
   [[nodiscard]] double window_mean_free_times() const {
@@ -206,7 +190,7 @@ class Engine {
   }
 
   void allocate(const std::array<std::int32_t, D>* restored_cells = nullptr) {
-    sigma2_ = sigma_ * sigma_;
+    overflow_limit_ = static_cast<std::size_t>(wopt_.max_overflow_per_particle * static_cast<double>(n_));
     for (int k = 0; k < D; ++k) {
       if (!(box_.edge[k] > 2.5 * sigma_))
         throw std::invalid_argument(
@@ -236,9 +220,7 @@ class Engine {
     ids_.assign(n_, 0);
     image_.assign(n_, std::array<std::int32_t, D>{});
     queue_ = Calendar<SlotLinks>(SlotLinks{slots_.data()}, static_cast<std::uint32_t>(n_));
-    collapse_.block = options_.collapse_block;
-    collapse_.ratio = options_.collapse_ratio;
-    collapse_.reset(now_);
+    this->configure_collapse();
   }
 
   [[nodiscard]] View<D> view_at(double t) const {
@@ -407,7 +389,7 @@ class Engine {
   void reorder();
 
   // --- events ----------------------------------------------------------------------------------------
-  void process(std::uint32_t i, double t) {
+  void dispatch(std::uint32_t i, double t) {
     now_ = t;
     ++ctr_.events;
     ++total_events_;
@@ -453,24 +435,13 @@ class Engine {
 
   void collide(std::uint32_t i, std::uint32_t j) {
     if (collapse_.on_collision(now_, now_ - bodies_[i].t, now_ - bodies_[j].t))
-      throw InelasticCollapse(collapse_.instant(now_, ids_[i], ids_[j]));
+      this->throw_instant_collapse(ids_[i], ids_[j]);
     const Impulse<D> imp =
         collide_bodies<D>(bodies_[i], bodies_[j], i, j, now_, box_, mass_, rule_, image_[i], image_[j]);
-    if (imp.grazing) {
+    if (imp.grazing)
       ++ctr_.grazing;
-    } else {
-      const CollisionOutcome<D>& out = imp.outcome;
-      ++ctr_.collisions;
-      ctr_.virial -= mass_ * out.f * imp.r2;
-      ctr_.energy_loss += out.loss;
-      if (!collision_observers_.empty()) {
-        CollisionEvent<D> c{now_, i, j, ids_[i], ids_[j], imp.r, {}, out.restitution, out.loss};
-        for (int k = 0; k < D; ++k) c.impulse[k] = -mass_ * out.f * imp.r[k];
-        if constexpr (ContactRule<Rule, D>)
-          for (int k = 0; k < D; ++k) c.impulse[k] += mass_ * out.tangential[k];
-        for (auto* o : collision_observers_) o->on_collision(c);
-      }
-    }
+    else
+      this->record_collision(i, j, imp.r, imp.r2, imp.outcome, [&](std::uint32_t k) { return ids_[k]; });
     for (const std::uint32_t p : {i, j}) {
       Slot& e = slots_[p];
       e.collision = never;
@@ -485,46 +456,12 @@ class Engine {
 
   void global_action(double t);
 
-  // --- marks -----------------------------------------------------------------------------------------
-  void refresh_marks() {
-    double action = never;
-    if constexpr (Thermostat::has_global_actions) action = thermo_.next_global_time();
-    const RunMarks m = next_marks(stop_, observers_, n_, action);
-    time_mark_ = m.time;
-    collision_mark_ = m.collisions;
-  }
-  bool on_collision_mark(StopReason& reason) {
-    sample_tau_marks(observers_, ctr_.collisions, n_, [&] { return view_at(now_); });
-    if (stops_at_collisions(stop_, ctr_.collisions, n_, reason)) return true;
-    refresh_marks();
-    return false;
-  }
-  bool on_time_mark(double t, StopReason& reason) {
-    t = std::max(t, now_);
-    now_ = t;
-    if constexpr (Thermostat::has_global_actions) {
-      if (thermo_.next_global_time() <= t) global_action(t);
-    }
-    sample_time_marks(observers_, t, [&] { return view_at(t); });
-    if (stop_.time <= t) {
-      reason = StopReason::time;
-      return true;
-    }
-    refresh_marks();
-    return false;
-  }
-
   void load_state(const StateArrays& s);
 
   // ------------------------------------------------------------------------------------------------
-  Box<D> box_{};
   Vec<D> inverse_box_{};
-  double sigma_ = 1.0, sigma2_ = 1.0, mass_ = 1.0;
-  std::size_t n_ = 0;
-  Rule rule_;
-  Thermostat thermo_;
-  EngineOptions options_;
   WindowOptions wopt_;
+  std::size_t overflow_limit_ = 0;  // grid overflow entries that end a window early
 
   SweptGrid<D> grid_;
   Vec<D> travel_cap_{}, guard_{};
@@ -542,24 +479,12 @@ class Engine {
   Calendar<SlotLinks> queue_;
   std::uint32_t stamp_ = 0;
 
-  double now_ = 0.0;
   double window_start_ = 0.0, window_end_ = 0.0;
   std::uint64_t windows_ = 0, windows_since_reorder_ = 0;
   std::uint64_t events_at_window_start_ = 0;
   double last_event_rate_ = 0.0;
   std::uint64_t reboxes_ = 0, pair_tests_ = 0, filter_tests_ = 0;
   double rebuild_seconds_ = 0.0;
-  bool end_window_early_ = false;
-  Counters ctr_;
-  std::uint64_t total_events_ = 0;
-  std::uint64_t next_overlap_check_ = 0;
-  CollapseDetector collapse_;
-
-  std::vector<Observer<D>*> observers_;
-  std::vector<Observer<D>*> collision_observers_;
-  StopCondition stop_{};
-  double time_mark_ = never;
-  std::uint64_t collision_mark_ = std::numeric_limits<std::uint64_t>::max();
 };
 
 }  // namespace haff::md::windows

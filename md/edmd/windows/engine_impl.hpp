@@ -1,57 +1,13 @@
 #pragma once
-// Out-of-line members of windows::Engine (md/edmd/windows/engine.hpp): the run loop, window starts,
-// reordering, global thermostat actions, the overlap checker and checkpoint state. Included by
-// engine.hpp; do not include directly.
+// Out-of-line members of windows::Engine (md/edmd/windows/engine.hpp): window starts, reordering,
+// global thermostat actions, the overlap checker and checkpoint state. Included by engine.hpp; do
+// not include directly.
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 namespace haff::md::windows {
-
-template <int D, class Rule, class Thermostat>
-RunResult Engine<D, Rule, Thermostat>::run(const StopCondition& stop) {
-  stop_ = stop;
-  refresh_marks();
-  StopReason reason{};
-  if (ctr_.collisions >= collision_mark_ && on_collision_mark(reason)) return {reason};
-  if (time_mark_ <= now_ && on_time_mark(now_, reason)) return {reason};
-  if (ctr_.events >= stop_.events) return {StopReason::events};
-  const auto overflow_limit = static_cast<std::size_t>(wopt_.max_overflow_per_particle * static_cast<double>(n_));
-  for (;;) {
-    const std::uint32_t i = queue_.top();
-    const bool window_done = i == Calendar<SlotLinks>::none;
-    const double t = window_done ? never : slots_[i].key;
-    // A mark at the window's end comes before the next window starts: a global thermostat action
-    // there starts the next window itself.
-    if (window_done ? window_end_ >= time_mark_ : t > time_mark_) {
-      if (time_mark_ == never) return {StopReason::no_more_events};
-      if (on_time_mark(time_mark_, reason)) return {reason};
-      continue;
-    }
-    if (window_done) {
-      start_window(window_end_);
-      continue;
-    }
-    queue_.pop();
-    process(i, t);
-    if (collapse_.on_event(t, n_)) {
-      const std::uint32_t partner = slots_[i].partner;
-      throw InelasticCollapse(collapse_.pile_up(t, ids_[i], partner == no_particle ? no_particle : ids_[partner]));
-    }
-    if (options_.overlap_check_every != 0 && total_events_ >= next_overlap_check_) {
-      next_overlap_check_ = total_events_ + options_.overlap_check_every;
-      const OverlapReport o = check_overlaps();
-      if (o.overlapping)
-        throw std::logic_error(fmt::format("overlap check after {} events: particles {} and {} at distance {} < {}",
-                                           total_events_, o.id_i, o.id_j, o.min_distance, sigma_));
-    }
-    // Dead overflow entries pile up where particles collide often (clusters): start afresh.
-    if (grid_.overflow_entries() > overflow_limit) start_window(now_);
-    if (ctr_.collisions >= collision_mark_ && on_collision_mark(reason)) return {reason};
-    if (ctr_.events >= stop_.events) return {StopReason::events};
-  }
-}
 
 template <int D, class Rule, class Thermostat>
 void Engine<D, Rule, Thermostat>::start_window(double T) {
@@ -231,12 +187,8 @@ template <int D, class Rule, class Thermostat>
 void Engine<D, Rule, Thermostat>::reset_clock() {
   const double t0 = now_;
   for (Body<D>& b : bodies_) b.t -= t0;
-  rule_.shift_time(t0);
-  thermo_.shift_time(t0);
-  now_ = 0.0;
   window_start_ -= t0;
-  ctr_ = Counters{};
-  collapse_.reset(0.0);
+  this->reset_frame_clock();
   start_window(0.0);
 }
 
@@ -342,15 +294,7 @@ namespace haff::md::windows {
 template <int D, class Rule, class Thermostat>
 StateArrays Engine<D, Rule, Thermostat>::save_state() const {
   StateArrays s;
-  s.put_scalar("engine/dimension", std::int64_t{D});
-  s.put_scalar("engine/N", static_cast<std::uint64_t>(n_));
-  s.put("engine/box", std::vector<double>(box_.edge.begin(), box_.edge.end()));
-  s.put_scalar("engine/sigma", sigma_);
-  s.put_scalar("engine/mass", mass_);
-  s.put_scalar("engine/time", now_);
-  s.put_scalar("engine/total_events", total_events_);
-  s.put("engine/collapse", collapse_.saved());
-  save_counters(s, "engine", ctr_);
+  this->save_frame(s);
   const auto& count = grid_.count();
   s.put("windows/cells", std::vector<std::int64_t>(count.begin(), count.end()));
   s.put("windows/options",
@@ -415,14 +359,8 @@ StateArrays Engine<D, Rule, Thermostat>::save_state() const {
 
 template <int D, class Rule, class Thermostat>
 void Engine<D, Rule, Thermostat>::load_state(const StateArrays& s) {
-  if (s.scalar<std::int64_t>("engine/dimension") != D)
-    throw std::runtime_error("checkpoint: engine/dimension does not match this engine");
+  this->load_frame_system(s);
   if (!s.has("windows/cells")) throw std::runtime_error("checkpoint: not a state of the windowed engine");
-  n_ = static_cast<std::size_t>(s.scalar<std::uint64_t>("engine/N"));
-  const auto& boxv = s.get<double>("engine/box", D);
-  for (int k = 0; k < D; ++k) box_.edge[k] = boxv[k];
-  sigma_ = s.scalar<double>("engine/sigma");
-  mass_ = s.scalar<double>("engine/mass");
   const auto& o = s.get<double>("windows/options", 5);
   wopt_.window_mean_free_times = o[0];
   wopt_.window = o[1];
@@ -433,10 +371,7 @@ void Engine<D, Rule, Thermostat>::load_state(const StateArrays& s) {
   std::array<std::int32_t, D> count;
   for (int k = 0; k < D; ++k) count[k] = static_cast<std::int32_t>(cells_saved[k]);
   allocate(&count);
-  now_ = s.scalar<double>("engine/time");
-  total_events_ = s.scalar<std::uint64_t>("engine/total_events");
-  collapse_.restore(s.get<double>("engine/collapse", 6));
-  ctr_ = load_counters(s, "engine");
+  this->load_frame_clock(s);
   const auto& times = s.get<double>("windows/times", 3);
   window_start_ = times[0];
   window_end_ = times[1];

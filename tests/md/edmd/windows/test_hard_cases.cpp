@@ -82,13 +82,13 @@ TEST(WindowsHardCases, GasCooledByAMillionInTemperature) {
   const auto init = make_initial_state<3>(300, 0.02, Placement::random, 1.0, 26);
   expect_same_as_reference<3>(init, TCModel(0.3, 1e-5), 10000);
   Engine<3, TCModel> e(init, TCModel(0.3, 1e-5));
-  const double w0 = e.window_length();
+  const double w0 = e.scheme_stats().window_length;
   const double T0 = e.view().temperature();
   e.run(StopCondition::at_collisions(10000));
   const double cooled = T0 / e.view().temperature();
   ASSERT_GT(cooled, 1e6) << "the gas did not cool enough for this test";
   // W ~ T^(-1/2): at least the factor of the cooling's square root, within round-off.
-  EXPECT_GT(e.window_length() / w0, 0.5 * std::sqrt(cooled));
+  EXPECT_GT(e.scheme_stats().window_length / w0, 0.5 * std::sqrt(cooled));
 }
 
 // Two disks head on whose contact time is exactly the window length (and one ulp either side):

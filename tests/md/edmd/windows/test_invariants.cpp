@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "tests/support/engine_test_support.hpp"
 #include "tests/md/edmd/windows/windows_test_support.hpp"
+#include "tests/support/engine_test_support.hpp"
 
 namespace haff::md::windows {
 namespace {
@@ -136,7 +136,7 @@ TEST(WindowsInvariants, WhiteNoiseKicksAtTheCellEngineInstants) {
   }
   EXPECT_GT(windows.counters().collisions, 5000u);
   EXPECT_FALSE(windows.check_overlaps().overlapping);
-  EXPECT_LE(windows.window_length(), p.dt * (1.0 + 1e-12));
+  EXPECT_LE(windows.scheme_stats().window_length, p.dt * (1.0 + 1e-12));
 }
 
 }  // namespace

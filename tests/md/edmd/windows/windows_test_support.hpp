@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "md/edmd/instances.hpp"
-#include "md/init/initial_state.hpp"
 #include "md/edmd/windows/instances.hpp"
 #include "md/edmd/windows/reference.hpp"
+#include "md/init/initial_state.hpp"
 
 namespace haff::md::windows::testing {
 
@@ -68,7 +68,7 @@ void expect_same_as_reference(const InitialState<D>& init, const Rule& rule, std
     for (int c = 0; c < D; ++c)
       ASSERT_EQ(std::bit_cast<std::uint64_t>(v[D * i + c]), std::bit_cast<std::uint64_t>(ref.bodies()[i].v[c]))
           << "velocity of particle " << i;
-  if (reboxes != nullptr) *reboxes = e.reboxes();
+  if (reboxes != nullptr) *reboxes = e.scheme_stats().reboxes;
 }
 
 }  // namespace haff::md::windows::testing
