@@ -2,13 +2,15 @@
 // How the run driver (md/run/realisation.cpp) builds, restores and reconfigures each solver.
 // The driver is written once for any simulation type with the engine's interface (run(stop),
 // reset_clock(), start_thermostat(), add_observer(), view(), counters(), save_state()); the few
-// things that differ between the event-driven engine (md/edmd/engine.hpp) and the DSMC solver
-// (md/dsmc/simulation.hpp) are the specialisations of SolverOps below.
+// things that differ between the event-driven schemes (md/edmd/frame.hpp: the cell engine and the
+// windowed one, one SolverOps for both) and the DSMC solver (md/dsmc/simulation.hpp) are the
+// specialisations of SolverOps below.
 //
 // Both solvers start realisation k from the same velocities, md::draw_velocities(N, initial.velocity,
 // T0, m, system.seed, k), so that EDMD and DSMC ensembles differ only by their dynamics; the
 // engine also places the particles (md::make_initial_state), DSMC has no positions.
 
+#include <concepts>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -18,6 +20,7 @@
 #include "md/common/state_arrays.hpp"
 #include "md/config/config.hpp"
 #include "md/dsmc/instances.hpp"
+#include "md/edmd/frame.hpp"
 #include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/init/velocities.hpp"
@@ -105,14 +108,24 @@ InitialState<D> engine_initial_state(const config::RunConfig& c, std::int64_t r)
 template <class Simulation>
 struct SolverOps;
 
-// The event-driven engine.
-template <int D, class Rule, class Thermostat>
-struct SolverOps<Engine<D, Rule, Thermostat>> {
-  using Sim = Engine<D, Rule, Thermostat>;
-  static constexpr int dimension = D;
+// An event-driven scheme: a simulation type that runs in the event-driven frame.
+template <class Sim>
+concept EventDrivenScheme =
+    std::derived_from<Sim, EventFrame<Sim::dimension, typename Sim::rule_type, typename Sim::thermostat_type>>;
+
+// Every event-driven scheme (the cell engine, md/edmd/engine.hpp, and the windowed one,
+// md/edmd/windows/engine.hpp): built from the realisation's initial state, with the scheme's
+// default options.
+template <class Sim>
+requires EventDrivenScheme<Sim>
+struct SolverOps<Sim> {
+  static constexpr int dimension = Sim::dimension;
+  using Rule = typename Sim::rule_type;
+  using Thermostat = typename Sim::thermostat_type;
 
   static std::unique_ptr<Sim> build(const config::RunConfig& c, std::int64_t r) {
-    return std::make_unique<Sim>(engine_initial_state<D>(c, r), make_rule<Rule>(c), make_thermostat<Thermostat>(c, r));
+    return std::make_unique<Sim>(engine_initial_state<dimension>(c, r), make_rule<Rule>(c),
+                                 make_thermostat<Thermostat>(c, r));
   }
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
     return std::make_unique<Sim>(s, make_rule<Rule>(c), make_thermostat<Thermostat>(c, r));

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
-#include <type_traits>
 
+#include "md/common/scheme_stats.hpp"
 #include "md/config/load.hpp"
 #include "md/dsmc/instances.hpp"
 #include "md/edmd/instances.hpp"
@@ -44,15 +44,6 @@ inline std::string case_toml(int d, const std::string& solver, const std::string
   return t;
 }
 
-template <class Sim>
-struct IsDsmc : std::false_type {};
-template <int D, class K, class T, class R>
-struct IsDsmc<dsmc::Simulation<D, K, T, R>> : std::true_type {};
-template <class Sim>
-struct IsWindows : std::false_type {};
-template <int D, class R, class T>
-struct IsWindows<windows::Engine<D, R, T>> : std::true_type {};
-
 template <class S>
 struct Case {
   using Sim = S;
@@ -60,10 +51,10 @@ struct Case {
   static config::RunConfig config() {
     const std::string thermostat = S::thermostat_type::name;
     std::string toml;
-    if constexpr (IsDsmc<S>::value)
+    if constexpr (scheme_name<S> == "dsmc")
       toml = case_toml(dimension, "dsmc", "cells", S::rule_type::name, thermostat);
     else
-      toml = case_toml(dimension, "edmd", IsWindows<S>::value ? "windows" : "cells", S::rule_type::name, thermostat);
+      toml = case_toml(dimension, "edmd", std::string(scheme_name<S>), S::rule_type::name, thermostat);
     return config::load_string(toml, "contract.toml").config;
   }
 };
