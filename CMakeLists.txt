@@ -24,6 +24,7 @@ include(HaffWarnings)
 include(HaffDependencies)
 include(HaffVersion)
 include(HaffSubdirectories)
+include(HaffShare)
 
 enable_testing()
 

@@ -15,6 +15,9 @@ add_executable(haff
   commands/run.cpp
   commands/run_simulation.cpp
   commands/run_ranks.cpp
+  commands/run_signals.cpp
+  commands/share_dir.cpp
+  commands/subcommand_check.cpp
   commands/study_pipeline.cpp
   commands/theory.cpp
   commands/theory_common.cpp
@@ -27,6 +30,8 @@ add_executable(haff
   commands/theory_structure.cpp
   commands/theory_rough.cpp
   commands/theory_viscoelastic.cpp
+  commands/theory_mixture.cpp
+  commands/theory_shear.cpp
   commands/validate.cpp
 )
 add_dependencies(haff haff_git_commit)

@@ -37,7 +37,7 @@ enum class GridSpacing { none, linear, log, list };
 enum class Solver { edmd, dsmc };
 // The event-driven engine's scheme: cells and crossing events (md/edmd/engine.hpp), crossing-free
 // windows (md/edmd/windows/engine.hpp), or the faster of the two for the packing fraction
-// (md/run/engine_scheme.hpp).
+// (md/config/engine_scheme.hpp).
 enum class EngineScheme { automatic, cells, windows };
 
 struct SystemConfig {
@@ -245,6 +245,14 @@ template <>
 struct EnumNames<EngineScheme> {
   static constexpr std::array values{EngineScheme::automatic, EngineScheme::cells, EngineScheme::windows};
 };
+
+// The names of E's values, in declaration order.
+template <class E>
+[[nodiscard]] std::vector<std::string> enum_names() {
+  std::vector<std::string> out;
+  for (E e : EnumNames<E>::values) out.emplace_back(name(e));
+  return out;
+}
 
 // The value of E named `value`; otherwise std::invalid_argument naming `key` and the accepted names.
 template <class E>

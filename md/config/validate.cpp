@@ -4,12 +4,20 @@
 #include <cmath>
 #include <functional>
 #include <initializer_list>
+#include <limits>
 #include <numbers>
+#include <numeric>
 
 #include <fmt/format.h>
 
+#include "md/common/marks.hpp"
+#include "md/config/engine_scheme.hpp"
 #include "md/config/schema.hpp"
+#include "md/config/work_estimate.hpp"
+#include "md/edmd/box_limits.hpp"
+#include "md/edmd/cells.hpp"
 #include "md/init/placement.hpp"
+#include "md/observers/registry.hpp"
 #include "md/thermostats/defaults.hpp"
 #include "theory/closed_form/collisions.hpp"
 #include "theory/closed_form/statics.hpp"
@@ -50,7 +58,7 @@ bool regular(const GridConfig& g) {
 // The default kick interval needs a steady state (0 < r < 1) and valid system parameters; when they
 // are out of range the key stays absent and validation reports the real error.
 void resolve_kick_interval(RunConfig& c) {
-  if (c.thermostat.kind == ThermostatKind::named("none") || c.thermostat.dt) return;
+  if (c.thermostat.dt || !find_key("thermostat.dt")->used_when->holds(c)) return;
   const double r = c.production.r;
   const double sigma = c.system.sigma, mass = c.system.mass, A = c.thermostat.A;
   if (!(r > 0.0 && r < 1.0) || !(sigma > 0.0) || !(mass > 0.0) || !(A > 0.0) || c.system.N < 2) return;
@@ -98,7 +106,14 @@ void resolve(RunConfig& c) {
   if (regular(c.sampling.t) && !c.sampling.t.stop) c.sampling.t.stop = c.production.t_max;
   if (!c.sampling.tau_w.empty() && regular(c.sampling.lag) && !c.sampling.lag.stop) {
     const auto end = end_in(c.production, c.sampling.clock);
-    if (end && *end > c.sampling.tau_w.front()) c.sampling.lag.stop = *end - c.sampling.tau_w.front();
+    const double w = c.sampling.tau_w.front();
+    if (end && *end > w) {
+      // The last lag ends at the production end: w + (end - w) can round past it, and a pair past
+      // the end is never sampled.
+      double lag = *end - w;
+      while (w + lag > *end) lag = std::nextafter(lag, 0.0);
+      c.sampling.lag.stop = lag;
+    }
   }
   if (!c.checkpoint.path) c.checkpoint.path = c.output.path + ".checkpoint";
   resolve_kick_interval(c);
@@ -113,10 +128,14 @@ class Checks {
       : c_(c), given_(given), bad_(bad) {}
 
   std::vector<std::string> run() {
+    const std::size_t before = errors_.size();
     system();
+    system_ok_ = errors_.size() == before;
     production();
+    countable_ends();
     sampling();
     output();
+    limits_of_the_run();
     return std::move(errors_);
   }
 
@@ -125,6 +144,7 @@ class Checks {
   const std::set<std::string>& given_;
   std::set<std::string> bad_;  // grows as checks fail, so that follow-on errors are not reported
   std::vector<std::string> errors_;
+  bool system_ok_ = false;  // system() found nothing wrong (the box and N are usable)
 
   // True when none of the keys has already been reported.
   bool clean(std::initializer_list<std::string_view> keys) const {
@@ -175,8 +195,9 @@ class Checks {
     const std::string source = s.box ? "system.N, system.box and system.sigma"
                                      : fmt::format("system.n = {} and system.sigma", format_real(*s.n));
     if (phi >= close_packing_fraction(s.d)) {
-      error(fmt::format("{} give packing fraction {:.4g}, above close packing {:.4f} in d = {}", source, phi,
-                        close_packing_fraction(s.d), s.d));
+      error(fmt::format("{} give packing fraction {}, {} close packing {} in d = {}", source, format_real(phi),
+                        phi > close_packing_fraction(s.d) ? "above" : "at", format_real(close_packing_fraction(s.d)),
+                        s.d));
     } else if (s.solver == Solver::edmd && c_.initial.placement == Placement::random &&
                beyond_random_placement_limit(s.d, phi) && clean({"initial.placement"})) {
       error(
@@ -186,58 +207,79 @@ class Checks {
     }
   }
 
+  // The value of the key a condition is on, as a message quotes it: production.rule = "tc".
+  std::string current(const Condition& condition) const {
+    const KeySpec* subject = find_key(condition.subject);
+    return subject && subject->get(c_) ? fmt::format("{} = {}", condition.subject, format_value(*subject->get(c_)))
+                                       : condition.text;
+  }
+
+  // Keys given where they may not be: refused when unused (a rule's parameter under another
+  // rule), or refused under a condition; a rule that requires a refused key is refused itself.
+  void refused_keys() {
+    for (const auto& spec : schema()) {
+      if (spec.refused_when_unused && spec.used_when && given_.count(spec.path) && !spec.used_when->holds(c_) &&
+          clean({spec.path}))
+        error(fmt::format("{} does not apply with {}: it only has an effect when {}; remove it", spec.path,
+                          current(*spec.used_when), spec.used_when->text),
+              {spec.path});
+      if (!spec.refused_when || !spec.refused_when->when.holds(c_)) continue;
+      const auto& refusal = *spec.refused_when;
+      if (rule_requires(spec.path) && clean({"production.rule"}))
+        error(fmt::format("production.rule = {} is not available with {}: it needs {}, and {}",
+                          quote_toml(name(c_.production.rule)), current(refusal.when), spec.path, refusal.reason),
+              {"production.rule", spec.path});
+      else if (spec.get(c_) && clean({spec.path}))
+        error(fmt::format("{} does not apply with {}: {}; remove it", spec.path, current(refusal.when), refusal.reason),
+              {spec.path});
+    }
+  }
+
+  // Whether the configuration's rule requires the key `path`.
+  bool rule_requires(const std::string& path) const {
+    return with_type_at<Rules<3>>(c_.production.rule.index, [&]<class Rule>() {
+      for (const ParameterKey& key : Rule::keys)
+        if (key.path == path && key.need == Need::required) return true;
+      return false;
+    });
+  }
+
+  // What the configuration's run gives its observers beyond the velocities.
+  bool has(bool ObservableNeeds::*need) const {
+    if (need == &ObservableNeeds::spins)
+      return with_type_at<Rules<3>>(c_.production.rule.index, []<class Rule>() { return has_spins<Rule>; });
+    if (need == &ObservableNeeds::positions) return c_.system.solver == Solver::edmd || c_.dsmc.track_positions;
+    return true;
+  }
+
+  // Every observable sampled must have what it needs (md/observers/registry.hpp, ObservableNeeds).
+  void observable_needs(bool ObservableNeeds::*need, const std::string& lacking) {
+    if (has(need)) return;
+    for (const auto& [list, key] : {std::pair{&c_.sampling.observables, "sampling.observables"},
+                                    std::pair{&c_.sampling.two_time, "sampling.two_time"}})
+      for (const auto& observable : *list)
+        for (const auto& entry : observable_registry())
+          if (entry.name == observable && entry.needs.*need && clean({key}))
+            error(fmt::format("{}: the observable \"{}\" needs {}", key, observable, lacking), {key});
+  }
+
   void production() {
     const auto& p = c_.production;
     required_when();
-    if (p.rule == CollisionRule::named("viscoelastic") && given_.count("production.r") && clean({"production.r"}))
-      error(
-          "production.r does not apply with production.rule = \"viscoelastic\": the restitution of each impact "
-          "follows from its normal speed and production.viscoelastic_b; remove production.r",
-          {"production.r"});
-    if (p.rule != CollisionRule::named("viscoelastic") && given_.count("production.viscoelastic_b") &&
-        clean({"production.viscoelastic_b"}))
-      error(fmt::format("production.viscoelastic_b applies only with production.rule = \"viscoelastic\" (the rule "
-                        "is {})",
-                        quote_toml(name(p.rule))),
-            {"production.viscoelastic_b"});
-    if (c_.system.solver == Solver::dsmc && p.rule == CollisionRule::named("tc") && clean({"production.rule"}))
-      error(
-          "production.rule = \"tc\" is not available with system.solver = \"dsmc\": the TC model prevents "
-          "inelastic collapse, which DSMC (no positions) does not have; use production.rule = \"constant\"",
-          {"production.rule"});
+    refused_keys();
     if (c_.system.solver == Solver::dsmc && c_.dsmc.kernel == DsmcKernel::maxwell &&
-        p.rule != CollisionRule::named("constant") && clean({"production.rule", "dsmc.kernel"}))
+        p.rule != CollisionRule::of<ConstantRestitution>() && clean({"production.rule", "dsmc.kernel"}))
       error(fmt::format("production.rule = {} is not available with dsmc.kernel = \"maxwell\": the Maxwell kernel "
                         "has constant restitution only; use dsmc.kernel = \"hard-sphere\"",
                         quote_toml(name(p.rule))),
             {"production.rule", "dsmc.kernel"});
-    if (c_.system.solver == Solver::dsmc && p.t_c && p.rule != CollisionRule::named("tc") && clean({"production.t_c"}))
-      error(
-          "production.t_c does not apply with system.solver = \"dsmc\": the TC model prevents inelastic collapse, "
-          "which DSMC (no positions) does not have; remove production.t_c",
-          {"production.t_c"});
-    // Rough-sphere keys with another rule are refused, not ignored: a run meant to be rough would
-    // otherwise quietly simulate smooth spheres.
-    for (const char* key : {"production.beta", "system.inertia_q"})
-      if (p.rule != CollisionRule::named("rough") && given_.count(key))
-        error(fmt::format("{} applies only to rough spheres (production.rule = \"rough\"), not to production.rule "
-                          "= {}",
-                          key, quote_toml(name(p.rule))),
-              {key});
-    for (const auto& observable : c_.sampling.observables)
-      if ((observable == "rotational_temperature" || observable == "spin_moments") &&
-          p.rule != CollisionRule::named("rough") && clean({"sampling.observables"}))
-        error(fmt::format("sampling.observables: \"{}\" needs rough particles "
-                          "(production.rule = \"rough\"), not production.rule = {}",
-                          observable, quote_toml(name(p.rule))),
-              {"sampling.observables"});
-    for (const auto& observable : c_.sampling.two_time)
-      if (observable == "angular_velocity_autocorrelation" && p.rule != CollisionRule::named("rough") &&
-          clean({"sampling.two_time"}))
-        error(fmt::format("sampling.two_time: \"angular_velocity_autocorrelation\" needs rough particles "
-                          "(production.rule = \"rough\"), not production.rule = {}",
-                          quote_toml(name(p.rule))),
-              {"sampling.two_time"});
+    std::string spinning;
+    for_each_type<Rules<3>>([&]<std::size_t, class Rule>() {
+      if (has_spins<Rule>) spinning += (spinning.empty() ? "" : " or ") + quote_toml(Rule::name);
+    });
+    observable_needs(&ObservableNeeds::spins,
+                     fmt::format("particle spins (production.rule = {}), not production.rule = {}", spinning,
+                                 quote_toml(name(p.rule))));
     if (!p.tau_max && !p.t_max && !p.collisions_max &&
         clean({"production.tau_max", "production.t_max", "production.collisions_max"}))
       error(
@@ -278,20 +320,31 @@ class Checks {
       }
       last = g.values.back();
     }
-    if (last && end && offset + *last > *end * (1.0 + 1e-12) && clean({end_key}))
-      error(fmt::format("{} = {}{} lies beyond {} = {}: the production phase ends there",
+    if (last && end && beyond_end(offset + *last, end_key) && clean({end_key}))
+      error(fmt::format("{} = {}{} lies beyond {} = {}: the production phase ends there{}",
                         regular(g) ? stop : values + "[" + std::to_string(g.values.size() - 1) + "]",
-                        format_real(*last), offset_text, end_key, format_real(*end)));
+                        format_real(*last), offset_text, end_key, format_real(*end), end_detail(end_key)));
   }
 
   // Points of a list key must lie within the production phase.
   void within_end(const std::vector<double>& points, const std::string& key, Clock clock) {
-    const auto end = end_in(c_.production, clock);
-    const std::string end_key = clock == Clock::tau ? "production.tau_max" : "production.t_max";
+    std::optional<double> end = end_in(c_.production, clock);
+    std::string end_key = clock == Clock::tau ? "production.tau_max" : "production.t_max";
+    // In tau, production.collisions_max may end the run first.
+    if (clock == Clock::tau && c_.production.collisions_max && c_.system.N > 0) {
+      const auto last = static_cast<std::uint64_t>(std::max<std::int64_t>(*c_.production.collisions_max, 0));
+      if (!end || (countable(*end) && last < collisions_for_tau(*end, static_cast<std::size_t>(c_.system.N)))) {
+        end = 2.0 * static_cast<double>(last) / static_cast<double>(c_.system.N);
+        end_key = "production.collisions_max";
+      }
+    }
     if (points.empty() || !end || !clean({key, end_key})) return;
-    if (points.back() > *end * (1.0 + 1e-12))
-      error(fmt::format("{}[{}] = {} lies beyond {} = {}: the production phase ends there", key, points.size() - 1,
-                        format_real(points.back()), end_key, format_real(*end)),
+    if (beyond_end(points.back(), end_key))
+      error(fmt::format("{}[{}] = {} lies beyond {} = {}: the production phase ends there{}", key, points.size() - 1,
+                        format_real(points.back()), end_key,
+                        end_key == "production.collisions_max" ? std::to_string(*c_.production.collisions_max)
+                                                               : format_real(*end),
+                        end_detail(end_key)),
             {key});
   }
 
@@ -315,26 +368,10 @@ class Checks {
   // them is an error that names it. (The collisional pressure needs none: DSMC reports each
   // collision's impulse and contact vector.)
   void dsmc_positions() {
-    if (c_.system.solver != Solver::dsmc || c_.dsmc.track_positions) return;
-    for (const auto& name : c_.sampling.two_time)
-      if (name == "mean_square_displacement" && clean({"sampling.two_time"}))
-        error(
-            "sampling.two_time: the observable \"mean_square_displacement\" needs particle positions, which "
-            "system.solver = \"dsmc\" does not have: remove it, or set dsmc.track_positions = true to integrate "
-            "the free flights between collisions",
-            {"sampling.two_time"});
-    for (const auto& name : c_.sampling.observables)
-      if ((name == "structure_factor" || name == "velocity_correlation") && clean({"sampling.observables"}))
-        error(fmt::format("sampling.observables: the observable \"{}\" needs particle positions, which system.solver "
-                          "= \"dsmc\" does not have: remove it, or set dsmc.track_positions = true",
-                          name),
-              {"sampling.observables"});
-    for (const auto& name : c_.sampling.two_time)
-      if (name == "transverse_correlation" && clean({"sampling.two_time"}))
-        error(
-            "sampling.two_time: the observable \"transverse_correlation\" needs particle positions, which "
-            "system.solver = \"dsmc\" does not have: remove it, or set dsmc.track_positions = true",
-            {"sampling.two_time"});
+    observable_needs(&ObservableNeeds::positions,
+                     "particle positions, which system.solver = \"dsmc\" does not have: remove it, or set "
+                     "dsmc.track_positions = true to integrate the free flights between collisions");
+    if (has(&ObservableNeeds::positions)) return;
     if (!c_.output.snapshots.empty() && clean({"output.snapshots"}))
       error(
           "output.snapshots: particle snapshots store positions, which system.solver = \"dsmc\" does not have: "
@@ -353,6 +390,197 @@ class Checks {
     if (c_.ensemble.first > (std::int64_t{1} << 62) - c_.ensemble.realisations &&
         clean({"ensemble.first", "ensemble.realisations"}))
       error("ensemble.first + ensemble.realisations is too large");
+  }
+
+  // ---- Limits that the run enforces, checked here with their keys, so that a configuration that
+  // passes the check is never refused by the run (kept apart from the checks above).
+
+  // The collision count at which production ends (from production.tau_max and
+  // production.collisions_max), when one of them is given and countable.
+  [[nodiscard]] std::optional<std::uint64_t> end_collisions() const {
+    std::optional<std::uint64_t> end;
+    const auto N = static_cast<std::size_t>(std::max<std::int64_t>(c_.system.N, 1));
+    if (c_.production.tau_max && countable(*c_.production.tau_max)) end = collisions_for_tau(*c_.production.tau_max, N);
+    if (c_.production.collisions_max) {
+      const auto m = static_cast<std::uint64_t>(std::max<std::int64_t>(*c_.production.collisions_max, 0));
+      end = end ? std::min(*end, m) : m;
+    }
+    return end;
+  }
+
+  // A sample point is taken only if the run reaches it: in tau, at a collision count not beyond
+  // the production's last (the run stops right after the collision that reaches tau_max, and a
+  // point at tau is taken at the first collision count C with 2 C / N >= tau: md/common/marks.hpp);
+  // in t, at or before t_max. Exact: a point one ulp past the end is never sampled, and refused.
+  [[nodiscard]] bool beyond_end(double point, const std::string& end_key) const {
+    if (end_key == "production.t_max") return c_.production.t_max && point > *c_.production.t_max;
+    const auto end = end_collisions();
+    if (!end || !countable(point)) return end.has_value();
+    return collisions_for_tau(point, static_cast<std::size_t>(c_.system.N)) > *end;
+  }
+
+  // The end of production in collisions, for messages about the tau clock.
+  [[nodiscard]] std::string end_detail(const std::string& end_key) const {
+    if (end_key == "production.t_max") return "";
+    const auto end = end_collisions();
+    if (!end) return "";
+    return fmt::format(" (after collision {} of the N = {} particles, tau = {}); a point past it is never sampled",
+                       *end, c_.system.N,
+                       format_real(2.0 * static_cast<double>(*end) / static_cast<double>(c_.system.N)));
+  }
+
+  // tau N / 2 collisions fit the 63 bits of a collision count (md/common/marks.hpp counts them).
+  [[nodiscard]] bool countable(double tau) const {
+    return std::isfinite(tau) && tau * static_cast<double>(std::max<std::int64_t>(c_.system.N, 1)) / 2.0 < 0x1p63;
+  }
+
+  // Phase ends in tau must be countable as collisions (a larger one never finishes anyway).
+  void countable_ends() {
+    if (!clean({"system.N"})) return;
+    const std::pair<const char*, std::optional<double>> ends[] = {{"equilibration.tau", c_.equilibration.tau},
+                                                                  {"production.tau_max", c_.production.tau_max}};
+    for (const auto& [key, tau] : ends)
+      if (tau && !countable(*tau) && clean({key}))
+        error(fmt::format("{} = {} asks for N tau / 2 = {:.3g} collisions of the system.N = {} particles, more than "
+                          "a run can count (2^63) or ever finish",
+                          key, format_real(*tau), *tau * static_cast<double>(c_.system.N) / 2.0, c_.system.N),
+              {key});
+  }
+
+  void limits_of_the_run() {
+    particles_countable();
+    if (system_ok_) {
+      box_fits_engine();
+      lattice_fits_box();
+    }
+    grid_points_distinct();
+    if (errors_.empty()) run_finishes();
+  }
+
+  // Both solvers index particles with 32-bit integers (md/edmd/engine.hpp, md/dsmc/simulation.hpp).
+  void particles_countable() {
+    if (c_.system.N >= (std::int64_t{1} << 31) && clean({"system.N"}))
+      error(fmt::format("system.N = {} must be below 2^31 = {}: the solvers number particles with 32-bit integers",
+                        c_.system.N, std::int64_t{1} << 31),
+            {"system.N"});
+  }
+
+  // The event-driven engines need boxes of a few diameters (md/edmd/box_limits.hpp), and the cell
+  // scheme a grid of at most 2^31 - 1 cells (md/edmd/cells.hpp: the same grid is built here).
+  void box_fits_engine() {
+    const auto& s = c_.system;
+    if (s.solver != Solver::edmd || !clean({"system.n", "system.box", "system.d", "system.N", "system.sigma"})) return;
+    const bool windows = uses_windows(c_);
+    const auto edges = s.box_edges();
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      if (windows ? box_edge_fits_windows(edges[i], s.sigma) : box_edge_fits_cells(edges[i], s.sigma)) continue;
+      const std::string need = windows ? "longer than 2.5 system.sigma (the windowed scheme, which engine.scheme "
+                                         "selects here)"
+                                       : "at least 3 system.sigma (3 cells of at least one diameter per axis)";
+      const std::string edge = s.box ? fmt::format("system.box[{}] = {}", i, format_real(edges[i]))
+                                     : fmt::format("the box edge (N/n)^(1/d) = {} from system.N = {} and system.n = {}",
+                                                   format_real(edges[i]), s.N, format_real(*s.n));
+      error(fmt::format("{} must be {} = {} for the event-driven engine: raise system.N or lower system.n, or use "
+                        "system.solver = \"dsmc\"",
+                        edge, need, format_real((windows ? 2.5 : 3.0) * s.sigma)),
+            {"system.n", "system.box"});
+      return;
+    }
+    if (windows) return;
+    try {
+      const double density =
+          static_cast<double>(s.N) / std::accumulate(edges.begin(), edges.end(), 1.0, std::multiplies<>());
+      if (s.d == 3) {
+        Box<3> box;
+        std::copy(edges.begin(), edges.end(), box.edge.begin());
+        (void)CellGrid<3>::make(box, s.sigma, default_cell_edge<3>(density, s.sigma));
+      } else if (s.d == 2) {
+        Box<2> box;
+        std::copy(edges.begin(), edges.end(), box.edge.begin());
+        (void)CellGrid<2>::make(box, s.sigma, default_cell_edge<2>(density, s.sigma));
+      }
+    } catch (const std::invalid_argument& e) {
+      error(fmt::format("system.N = {} in this box: {} for the event-driven engine's cell scheme: use engine.scheme = "
+                        "\"windows\", or fewer particles",
+                        s.N, e.what()),
+            {"system.N", "engine.scheme"});
+    }
+  }
+
+  // Lattice placement needs its nearest sites at least one diameter apart (md/init/placement.hpp).
+  void lattice_fits_box() {
+    const auto& s = c_.system;
+    if (s.solver != Solver::edmd || c_.initial.placement != Placement::lattice ||
+        !clean({"system.n", "system.box", "system.d", "system.N", "system.sigma", "initial.placement"}))
+      return;
+    const auto edges = s.box_edges();
+    const double nearest = lattice_nearest_distance(static_cast<int>(s.d), static_cast<std::size_t>(s.N), edges);
+    if (lattice_fits(nearest, s.sigma)) return;
+    // The numbers of particles that fill the lattice exactly, around N.
+    const double basis = s.d == 3 ? 4.0 : 1.0;
+    const auto m = static_cast<std::int64_t>(
+        std::floor(std::pow(static_cast<double>(s.N) / basis, 1.0 / static_cast<double>(s.d))));
+    auto filled = [&](std::int64_t k) { return static_cast<std::int64_t>(basis) * (s.d == 3 ? k * k * k : k * k); };
+    const double phi = packing_fraction_in_box(static_cast<int>(s.d), static_cast<double>(s.N), s.sigma, edges);
+    const double best = s.d == 3 ? std::numbers::pi / std::sqrt(18.0) : std::numbers::pi / 4.0;
+    error(
+        fmt::format("initial.placement = \"lattice\": the {} lattice that holds system.N = {} particles in this "
+                    "box has its nearest sites {} apart, less than system.sigma = {}, at packing fraction {}: the "
+                    "particles do not fit. It "
+                    "fills a cubic box best with N = {} particles (e.g. {} or {}), up to packing fraction {}: lower "
+                    "system.n, or choose such an N",
+                    s.d == 3 ? "fcc" : "square", s.N, format_real(nearest), format_real(s.sigma), format_real(phi),
+                    s.d == 3 ? "4 m^3" : "m^2", filled(std::max<std::int64_t>(m, 1)), filled(m + 1), format_real(best)),
+        {"initial.placement"});
+  }
+
+  // The points of a regular grid must stay distinct in floating point: the recorders need them
+  // strictly increasing.
+  void grid_points_distinct() {
+    const auto& s = c_.sampling;
+    const std::pair<const GridConfig*, std::string> grids[] = {
+        {&s.tau, "sampling.tau"}, {&s.t, "sampling.t"}, {&s.lag, "sampling.lag"}};
+    for (const auto& [g, prefix] : grids) {
+      // Only grids that are used and passed their own checks (grid() above).
+      if (!regular(*g) || !g->stop || !(*g->stop > g->start) || (g->spacing == GridSpacing::log && !(g->start > 0.0)) ||
+          (g == &s.lag && (s.tau_w.empty() || s.two_time.empty())) ||
+          !clean({prefix + ".start", prefix + ".stop", prefix + ".points", prefix + ".spacing"}))
+        continue;
+      const std::string grid_text = fmt::format("{}: the {} grid of {}.points = {} from {} to {}", prefix,
+                                                g->spacing == GridSpacing::log ? "log" : "linear", prefix, g->points,
+                                                format_real(g->start), format_real(*g->stop));
+      // Neighbours further apart than a few doubles stay distinct: nothing to expand (a grid of
+      // 10^12 points is the memory check's). Closer ones are found by expanding the grid as the run
+      // does, when that is cheap.
+      const double n = static_cast<double>(std::max<std::int64_t>(g->points - 1, 1));
+      const double eps = std::numeric_limits<double>::epsilon();
+      const double gap = g->spacing == GridSpacing::log
+                             ? std::expm1(std::log(*g->stop / g->start) / n)
+                             : (*g->stop - g->start) / n / std::max(std::abs(g->start), std::abs(*g->stop));
+      if (gap > 8.0 * eps) continue;
+      if (g->points > 1'000'000) {
+        error(fmt::format("{} has neighbouring points a relative {:.2g} apart, too close for floating point to keep "
+                          "them distinct (the run needs them strictly increasing): use fewer points or a wider range",
+                          grid_text, gap),
+              {prefix + ".points"});
+        continue;
+      }
+      const auto points = g->expand();
+      for (std::size_t k = 1; k < points.size(); ++k) {
+        if (points[k] > points[k - 1]) continue;
+        error(fmt::format("{} has points {} and {} both equal to {} in floating point (the run needs them strictly "
+                          "increasing): use fewer points or a wider range",
+                          grid_text, k - 1, k, format_real(points[k])),
+              {prefix + ".points"});
+        break;
+      }
+    }
+  }
+
+  // A run must be able to finish (md/config/work_estimate.hpp).
+  void run_finishes() {
+    const std::string problem = unfinishable_run_error(c_);
+    if (!problem.empty()) error(problem);
   }
 };
 

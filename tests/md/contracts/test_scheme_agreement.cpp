@@ -1,26 +1,24 @@
 // Both event-driven schemes are exact, so on the same tiny system they give the same collisions:
 // every rule with every thermostat, in 3D and 2D, built through the run driver's SolverOps from
-// the same configuration but for engine.scheme (as DynamO's test runs every scheduler with every
+// a contract case's configuration (solver_cases.hpp, the rules' and thermostats' example keys) at
+// N = 64, the same but for engine.scheme (as DynamO's test runs every scheduler with every
 // sorter). The cell engine moves positions at cell crossings and the windowed engine never does,
 // so their round-off differs and, growing about 20x per collision of a particle, would reorder
 // collisions eventually (tests/md/edmd/windows/test_exactness.cpp measures how long the sequences
 // agree at N = 2000). The first 2N collisions, about four per particle, are asked to be the same
 // pairs in the same order. Their times are asked to agree to 1e-9 (1 + t) over the first N
-// collisions (measured: at most 3e-12 (1 + t) over the 24 cases) and to 1e-7 (1 + t) over the
-// next N, where the round-off has grown by three orders more (measured: at most 1.4e-9 (1 + t),
-// 3D, white noise). A rule applied differently by one scheme, even by 1e-6 in r, moves the next
-// collision of the pair by far more than the first bound.
+// collisions (measured: at most 3e-13 (1 + t) over the 24 cases) and to 1e-7 (1 + t) over the
+// next N, where the round-off has grown by about three orders (measured: at most 2e-10 (1 + t)).
+// At N = 400 the second bound would be too close (measured 4e-8): the system stays tiny. A
+// normal impulse 1e-6 too large in one scheme reorders or moves collisions in every case.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "md/common/type_list.hpp"
-#include "md/config/load.hpp"
-#include "md/rules/rule_list.hpp"
 #include "md/run/solvers.hpp"
 #include "md/run/windows_solver.hpp"
-#include "md/thermostats/thermostat_list.hpp"
+#include "tests/md/contracts/solver_cases.hpp"
 #include "tests/md/edmd/windows/windows_test_support.hpp"
 
 namespace haff::md::contracts {
@@ -28,26 +26,17 @@ namespace {
 
 constexpr std::size_t particles = 64;
 
-template <int D, class Rule, class Thermostat>
+// A contract case's configuration (solver_cases.hpp) on a tiny system, for the cell engine and for
+// the windowed one.
+template <int D, class Solver, class Rule, class Thermostat>
 struct SchemePair {
-  static constexpr int dimension = D;
-  using Cells = Engine<D, Rule, Thermostat>;
-  using Windows = windows::Engine<D, Rule, Thermostat>;
+  using Cells = typename CellEngine::template type<D, Rule, Thermostat>;
+  using Windows = typename WindowedEngine::template type<D, Rule, Thermostat>;
+  template <class Scheme>
+  static config::RunConfig config() {
+    return config::load_string(case_toml<D, Scheme, Rule, Thermostat>(particles), "agreement.toml").config;
+  }
 };
-
-std::string tiny_toml(int d, const std::string& scheme, const std::string& rule, const std::string& thermostat) {
-  std::string t = "[system]\nd = " + std::to_string(d) + "\nN = " + std::to_string(particles) +
-                  "\nn = " + (d == 3 ? "0.05" : "0.1") + "\nseed = 3\n[production]\ntau_max = 10.0\nrule = \"" + rule +
-                  "\"\n";
-  t += rule == "viscoelastic" ? "viscoelastic_b = 0.3\n" : "r = 0.8\n";
-  if (rule == "tc") t += "t_c = 0.001\n";
-  if (rule == "rough") t += "beta = 0.4\n";
-  t += "[thermostat]\nkind = \"" + thermostat + "\"\n";
-  if (thermostat != "none") t += "A = 0.01\n";
-  if (thermostat != "none" && rule == "viscoelastic") t += "dt = 0.05\n";  // its default needs a constant r
-  t += "[engine]\nscheme = \"" + scheme + "\"\n";
-  return t;
-}
 
 // The scheme's production run from the realisation's initial state (no equilibration).
 template <class Sim>
@@ -66,26 +55,14 @@ std::vector<windows::testing::Logged> first_collisions(const config::RunConfig& 
 template <class P>
 class SchemeAgreement : public ::testing::Test {};
 
-#define HAFF_TEST_PAIR_OF_THERMOSTAT(T, D, R) , SchemePair<D, R, T<D>>
-#define HAFF_TEST_PAIRS_OF_RULE(R, D, ...) HAFF_MD_THERMOSTATS(HAFF_TEST_PAIR_OF_THERMOSTAT, D, R)
-using AllPairs = DropLeadingVoid<
-    TypeList<void HAFF_MD_RULES(HAFF_TEST_PAIRS_OF_RULE, 3) HAFF_MD_RULES(HAFF_TEST_PAIRS_OF_RULE, 2)>>::type;
-#undef HAFF_TEST_PAIRS_OF_RULE
-#undef HAFF_TEST_PAIR_OF_THERMOSTAT
-template <class List>
-struct AsGoogleTestTypes;
-template <class... Ts>
-struct AsGoogleTestTypes<TypeList<Ts...>> {
-  using type = ::testing::Types<Ts...>;
-};
+// Every rule with every thermostat, in 3D and in 2D.
+using AllPairs = Join<Product<3, CellEngine, Rules<3>, Thermostats<3>, SchemePair>::type,
+                      Product<2, CellEngine, Rules<2>, Thermostats<2>, SchemePair>::type>::type;
 TYPED_TEST_SUITE(SchemeAgreement, AsGoogleTestTypes<AllPairs>::type);
 
 TYPED_TEST(SchemeAgreement, SameFirstCollisionsOnATinySystem) {
   using P = TypeParam;
-  constexpr int D = P::dimension;
-  const std::string rule = P::Cells::rule_type::name, thermostat = P::Cells::thermostat_type::name;
-  const auto cells = config::load_string(tiny_toml(D, "cells", rule, thermostat), "cells.toml").config;
-  const auto windowed = config::load_string(tiny_toml(D, "windows", rule, thermostat), "windows.toml").config;
+  const config::RunConfig cells = P::template config<CellEngine>(), windowed = P::template config<WindowedEngine>();
   ASSERT_FALSE(run::uses_windows(cells));
   ASSERT_TRUE(run::uses_windows(windowed));
   const std::uint64_t count = 2 * particles;
