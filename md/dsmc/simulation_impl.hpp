@@ -13,23 +13,23 @@ namespace haff::md::dsmc {
 
 template <int D, class Kernel, class Thermostat, class Rule>
 RunResult Simulation<D, Kernel, Thermostat, Rule>::run(const StopCondition& stop) {
-  stop_ = stop;
+  marks_.start(stop);
   refresh_marks();
   StopReason reason{};
-  if (ctr_.collisions >= collision_mark_ && on_collision_mark(reason)) return {reason};
-  if (time_mark_ <= now_) {
+  if (ctr_.collisions >= marks_.collisions() && on_collision_mark(reason)) return {reason};
+  if (marks_.time() <= now_) {
     bool restarted = false;
     if (on_time_mark(reason, restarted)) return {reason};
   }
-  if (ctr_.events >= stop_.events) return {StopReason::events};
+  if (ctr_.events >= stop.events) return {StopReason::events};
   // The sheared loop is a loop of its own, so that a periodic run executes the same instructions
   // as without shear (shear starts and stops only between runs).
-  return shear_.on() ? run_candidates<true>() : run_candidates<false>();
+  return shear_.on() ? run_candidates<true>(stop) : run_candidates<false>(stop);
 }
 
 template <int D, class Kernel, class Thermostat, class Rule>
 template <bool Sheared>
-RunResult Simulation<D, Kernel, Thermostat, Rule>::run_candidates() {
+RunResult Simulation<D, Kernel, Thermostat, Rule>::run_candidates(const StopCondition& stop) {
   StopReason reason{};
   for (;;) {
     if (next_candidate(reason)) return {reason};
@@ -76,12 +76,12 @@ RunResult Simulation<D, Kernel, Thermostat, Rule>::run_candidates() {
       if (accept) accept = sheared_acceptance(g, g2, strain);
     if (accept) {
       collide<Sheared>(i, j, g, g2, strain);
-      if (ctr_.collisions >= collision_mark_) {
+      if (ctr_.collisions >= marks_.collisions()) {
         now_ = candidate_time();
         if (on_collision_mark(reason)) return {reason};
       }
     }
-    if (ctr_.events >= stop_.events) {
+    if (ctr_.events >= stop.events) {
       now_ = candidate_time();
       return {StopReason::events};
     }
@@ -142,7 +142,7 @@ template <bool Sheared>
 void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2,
                                                       [[maybe_unused]] double strain) {
   const Impact<D> imp = Kernel::sample(g, g2, rng_);
-  const bool observed = !collision_observers_.empty();
+  const bool observed = marks_.observes_collisions();
   if (p_.track_positions || observed || reads_collision_time<Rule>()) {
     now_ = candidate_time();
     if (p_.track_positions) {
@@ -160,8 +160,9 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
   double e = 1.0, loss = 0.0, virial = 0.0;
   Vec<D> impulse{};  // on i (observers only)
   if constexpr (ContactRule<Rule, D>) {
-    // The rule's contact in the engine's terms: at contact x_i - x_j = -sigma n, of which the rule
-    // reads the direction only; rij = -(g.n) n has it (|rij| = |g.n|), and bn = rij . g < 0.
+    // The collision law (md/rules/collision_law.hpp) at the contact in the engine's terms: at
+    // contact x_i - x_j = -sigma n, of which the rule reads the direction only; rij = -(g.n) n
+    // has it (|rij| = |g.n|), and bn = rij . g < 0.
     Vec<D> rij;
     for (int k = 0; k < D; ++k) rij[k] = -imp.gn_n[k];
     const double r2 = norm2<D>(rij);
@@ -175,14 +176,16 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
       return;
     }
     const double bn = dot<D>(rij, g);
-    const ContactChange<D> c = rule_.contact(i, j, now_, rij, r2, bn, a, b);
+    const CollisionOutcome<D> c = collide_pair<D>(rule_, i, j, now_, rij, r2, bn, a, b, p_.mass);
     e = c.restitution;
-    loss = 0.25 * p_.mass * (1.0 - e * e) * bn * bn / r2 + p_.mass * c.tangential_loss;
+    loss = c.loss;
     // The normal impulse on i is -m f rij = m f |g.n| n; its virial with x_i - x_j = -sigma n.
     virial = -p_.mass * c.f * p_.sigma * std::sqrt(r2);
     if (observed)
       for (int k = 0; k < D; ++k) impulse[k] = -p_.mass * c.f * rij[k] + p_.mass * c.tangential[k];
   } else {
+    // Eq. (1) applied to the sampled (g.n) n directly (md/rules/collision_law.hpp says why this
+    // branch keeps its own order of operations).
     const double gn = std::sqrt(imp.gn_abs2);
     e = rule_.restitution(i, j, now_, gn);
     const double f = 0.5 * (1.0 + e);
@@ -195,12 +198,12 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
     virial = p_.mass * f * p_.sigma * gn;
     if (observed)
       for (int k = 0; k < D; ++k) impulse[k] = -p_.mass * f * imp.gn_n[k];
+    rule_.on_collision(i, j, now_);
   }
   if constexpr (Sheared) {
     ShearStreaming::unstream<D>(a, strain);
     ShearStreaming::unstream<D>(b, strain);
   }
-  rule_.on_collision(i, j, now_);
   ++ctr_.collisions;
   ++total_collisions_;
   ++state_version_;
@@ -216,7 +219,7 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
       c.separation[k] = gn > 0.0 ? -p_.sigma * imp.gn_n[k] / gn : 0.0;
       c.impulse[k] = impulse[k];
     }
-    for (auto* o : collision_observers_) o->on_collision(c);
+    marks_.notify(c);
   }
   if constexpr (Kernel::rate_depends_on_g) {
     bool restart = majorant_.template update<D>(q_, i);
@@ -232,8 +235,9 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide(std::uint32_t i, std::uint
 
 template <int D, class Kernel, class Thermostat, class Rule>
 bool Simulation<D, Kernel, Thermostat, Rule>::on_collision_mark(StopReason& reason) {
-  sample_tau_marks(observers_, ctr_.collisions, n_, [&] { return view_at(now_); });
-  if (stops_at_collisions(stop_, ctr_.collisions, n_, reason)) return true;
+  if (marks_.sample_at_collisions(
+          ctr_.collisions, n_, [&] { return view_at(now_); }, reason))
+    return true;
   refresh_marks();
   return false;
 }
@@ -242,7 +246,7 @@ template <int D, class Kernel, class Thermostat, class Rule>
 bool Simulation<D, Kernel, Thermostat, Rule>::on_time_mark(StopReason& reason, bool& restarted) {
   // Order at one instant, as in the engine: particle events, the thermostat's global action,
   // samples, stop.
-  const double t = std::max(time_mark_, now_);
+  const double t = std::max(marks_.time(), now_);
   now_ = t;
   bool rate_changed = false;
   if constexpr (Thermostat::has_particle_events) particle_kicks_until(t, rate_changed);
@@ -260,11 +264,9 @@ bool Simulation<D, Kernel, Thermostat, Rule>::on_time_mark(StopReason& reason, b
     restart_clock_at(t);
     restarted = true;
   }
-  sample_time_marks(observers_, t, [&] { return view_at(t); });
-  if (stop_.time <= t) {
-    reason = StopReason::time;
+  if (marks_.sample_at_time(
+          t, [&] { return view_at(t); }, reason))
     return true;
-  }
   refresh_marks();
   return false;
 }

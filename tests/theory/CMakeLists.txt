@@ -5,6 +5,9 @@ haff_add_gtest(haff-test-theory
           test_viscoelastic_restitution.cpp test_viscoelastic.cpp test_shear.cpp
           test_mixture_statics.cpp test_mixture_rates.cpp test_mixture.cpp
   LIBS haff::theory GSL::gsl Eigen3::Eigen)
+# At the library's level (theory/CMakeLists.txt): the test's own Eigen code would otherwise be
+# merged with the library's at link time.
+haff_build_at_portable_level(haff-test-theory)
 
 # `haff theory` end to end: the JSON keys other tools rely on, array lengths and errors.
 function(haff_theory_cli_test name)
