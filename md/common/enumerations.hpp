@@ -15,5 +15,9 @@ enum class NoiseDistribution { uniform, gaussian };
 enum class Clock { tau, time };
 // The DSMC collision kernel (md/dsmc/kernels.hpp).
 enum class DsmcKernel { hard_sphere, maxwell };
+// How white noise acts on a mixture's species (md/dsmc/simulation.hpp; docs/theory.md section 14):
+// the same random force on every particle (velocity kicks scale as mean mass / m_i), or the same
+// velocity kick for every particle. One species: the same kicks either way.
+enum class NoiseScaling { force, velocity };
 
 }  // namespace haff::md

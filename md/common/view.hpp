@@ -49,6 +49,14 @@ struct SpinArray {
   double inertia_q = 0.0;
 };
 
+// A mixture's species (md/dsmc/simulation.hpp): the species of each particle in memory order and
+// the mass of each species. Null for one species (every particle of View::mass()).
+struct SpeciesArray {
+  const std::uint8_t* of = nullptr;
+  const double* mass = nullptr;
+  std::size_t count = 0;
+};
+
 template <int D>
 class View {
  public:
@@ -64,7 +72,16 @@ class View {
   [[nodiscard]] const Counters& counters() const { return c_; }
   [[nodiscard]] const Box<D>& box() const { return box_; }
   [[nodiscard]] double sigma() const { return sigma_; }
+  // The particle mass; with species, the mean mass sum_i m_i / N (mass(i) is particle i's).
   [[nodiscard]] double mass() const { return mass_; }
+
+  // Species (a mixture): species(i) in 0 .. species_count() - 1, with one species 0 for all.
+  void set_species(const SpeciesArray& s) { species_ = s; }
+  [[nodiscard]] bool has_species() const { return species_.of != nullptr; }
+  [[nodiscard]] std::size_t species_count() const { return has_species() ? species_.count : 1; }
+  [[nodiscard]] std::size_t species(std::size_t i) const { return has_species() ? species_.of[i] : 0; }
+  [[nodiscard]] double species_mass(std::size_t s) const { return has_species() ? species_.mass[s] : mass_; }
+  [[nodiscard]] double mass(std::size_t i) const { return has_species() ? species_.mass[species_.of[i]] : mass_; }
 
   // Particle i in memory order (which the engine permutes for locality); id(i) is its stable
   // identity 0..N-1 from the initial state. Observers that follow particles key on id.
@@ -90,17 +107,28 @@ class View {
   // Sum of m v^2 / 2 and the total momentum (lab frame), in memory order.
   [[nodiscard]] double kinetic_energy() const {
     double s = 0.0;
+    if (has_species()) {
+      for (std::size_t i = 0; i < n_; ++i) s += mass(i) * norm2<D>(velocity(i));
+      return 0.5 * s;
+    }
     for (std::size_t i = 0; i < n_; ++i) s += norm2<D>(velocity(i));
     return 0.5 * mass_ * s;
   }
   [[nodiscard]] Vec<D> momentum() const {
     Vec<D> P{};
+    if (has_species()) {
+      for (std::size_t i = 0; i < n_; ++i)
+        for (int k = 0; k < D; ++k) P[k] += mass(i) * velocity(i)[k];
+      return P;
+    }
     for (std::size_t i = 0; i < n_; ++i)
       for (int k = 0; k < D; ++k) P[k] += velocity(i)[k];
     for (int k = 0; k < D; ++k) P[k] *= mass_;
     return P;
   }
-  // Granular temperature T = m <|v - V|^2> / d in the centre-of-mass frame (V the mean velocity).
+  // Granular temperature T = m <|v - V|^2> / d in the centre-of-mass frame (V the mean velocity);
+  // with species sum_i m_i |v_i - u|^2 / (d N), u the mass-averaged velocity: the mixture's
+  // sum_s x_s T_s.
   [[nodiscard]] double temperature() const {
     const Vec<D> P = momentum();
     const double mv2 = 2.0 * kinetic_energy() - norm2<D>(P) / (mass_ * static_cast<double>(n_));
@@ -162,6 +190,7 @@ class View {
   double sigma_, mass_, t_;
   const Counters& c_;
   SpinArray spins_{};
+  SpeciesArray species_{};
 };
 
 }  // namespace haff::md

@@ -6,4 +6,5 @@ target_sources(haff_md_config PRIVATE
   validate.cpp
   work_estimate.cpp
   serialise.cpp
+  species.cpp
 )

@@ -30,6 +30,17 @@ double SystemConfig::number_density() const {
 }
 
 double SystemConfig::packing_fraction() const {
+  if (has_species() && species_sigma) {
+    // The species' own diameters, weighted by their counts (or fractions).
+    const auto& w = species_N ? *species_N : species_fraction.value_or(std::vector<double>{});
+    double total = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < species_sigma->size() && i < w.size(); ++i) {
+      total += w[i];
+      volume += w[i] * std::pow((*species_sigma)[i], d);
+    }
+    if (total > 0.0)
+      return number_density() * theory::closed_form::unit_particle_volume(static_cast<int>(d)) * volume / total;
+  }
   return theory::closed_form::packing_fraction(static_cast<int>(d), number_density(), sigma);
 }
 
@@ -68,6 +79,9 @@ const char* name(Placement v) {
 }
 const char* name(NoiseDistribution v) {
   return v == NoiseDistribution::uniform ? "uniform" : "gaussian";
+}
+const char* name(NoiseScaling v) {
+  return v == NoiseScaling::force ? "force" : "velocity";
 }
 const char* name(GridSpacing v) {
   switch (v) {

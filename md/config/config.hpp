@@ -25,6 +25,7 @@ namespace haff::md::config {
 using md::Clock;  // the clock of sampling points: tau = 2 (collisions) / N, or time ("t")
 using md::DsmcKernel;
 using md::NoiseDistribution;
+using md::NoiseScaling;
 using md::Placement;
 using md::VelocityDistribution;
 // The collision rule and the thermostat: members of their lists (md/rules/rule_list.hpp,
@@ -52,13 +53,23 @@ struct SystemConfig {
   Solver solver = Solver::edmd;
   // Rough spheres: moment of inertia I = inertia_q m sigma^2 / 4; set exactly when the rule is rough.
   std::optional<double> inertia_q;
+  // A mixture ([[system.species]], one table per species), held by column: every column set has one
+  // entry per species, in the order of the tables; exactly one of fraction and N is set
+  // (md/config/species.hpp reads them). Unset: one species of `mass` and `sigma`.
+  std::optional<std::vector<std::string>> species_name;
+  std::optional<std::vector<double>> species_mass;
+  std::optional<std::vector<double>> species_sigma;
+  std::optional<std::vector<double>> species_fraction;
+  std::optional<std::vector<double>> species_N;
 
   // Box edge lengths: `box` when given, else the cube of volume N / n.
   [[nodiscard]] std::vector<double> box_edges() const;
   [[nodiscard]] double volume() const;
   [[nodiscard]] double number_density() const;
-  // Fraction of the volume covered by the particles: N v_d(sigma) / V.
+  // Fraction of the volume covered by the particles: N v_d(sigma) / V, or with species the sum over
+  // the species of N_i v_d(sigma_i) / V.
   [[nodiscard]] double packing_fraction() const;
+  [[nodiscard]] bool has_species() const { return species_name.has_value(); }
 
   bool operator==(const SystemConfig&) const = default;
 };
@@ -78,6 +89,9 @@ struct EquilibrationConfig {
 struct ProductionConfig {
   CollisionRule rule = CollisionRule::named("constant");
   double r = 1.0;
+  // A mixture's restitution of every pair of species, row-major S x S (`production.r` written as a
+  // matrix); when set it gives every pair's restitution and `r` is not read.
+  std::optional<std::vector<double>> r_matrix;
   std::optional<double> t_c;   // TC model duration; required when rule == tc, optional with viscoelastic
   std::optional<double> beta;  // tangential restitution of rough spheres; set exactly when rule == rough
   // Material constant b of the viscoelastic rule (md/rules/viscoelastic.hpp); set exactly when
@@ -95,6 +109,7 @@ struct ThermostatConfig {
   double A = 1e-3;
   std::optional<double> dt;  // set whenever kind != none
   NoiseDistribution noise = NoiseDistribution::uniform;
+  NoiseScaling noise_scaling = NoiseScaling::force;
   bool operator==(const ThermostatConfig&) const = default;
 };
 
@@ -194,6 +209,7 @@ struct RunConfig {
 const char* name(VelocityDistribution v);
 const char* name(Placement v);
 const char* name(NoiseDistribution v);
+const char* name(NoiseScaling v);
 const char* name(GridSpacing v);
 const char* name(Clock v);
 const char* name(Solver v);
@@ -224,6 +240,10 @@ struct EnumNames<md::TypeId<List>> {
 template <>
 struct EnumNames<NoiseDistribution> {
   static constexpr std::array values{NoiseDistribution::uniform, NoiseDistribution::gaussian};
+};
+template <>
+struct EnumNames<NoiseScaling> {
+  static constexpr std::array values{NoiseScaling::force, NoiseScaling::velocity};
 };
 template <>
 struct EnumNames<GridSpacing> {

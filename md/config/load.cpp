@@ -184,7 +184,12 @@ class Reader {
 
   void walk_one(const toml::key& key, const toml::node& node, const std::string& prefix) {
     const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
-    if (const KeySpec* spec = find_key(path)) {
+    if (path == "system.species" && node.is_array()) {
+      read_species(*node.as_array());
+    } else if (path == "production.r" && node.is_array()) {
+      read_matrix(*find_key("production.r_matrix"), "production.r", *node.as_array());
+      given.insert("production.r");
+    } else if (const KeySpec* spec = find_key(path)) {
       read_key(*spec, node);
     } else if (!is_table_path(path)) {
       unknown(path, prefix, node);
@@ -194,6 +199,141 @@ class Reader {
       errors.push_back(fmt::format("{} = {} must be a table ([{}] with keys {}), not {}{}", path, text_of(node), path,
                                    join(children_of(path)), type_name(node), where(node)));
     }
+  }
+
+  // [[system.species]]: one table per species, read into the columns system.species.<key>
+  // (md/config/config.hpp), each entry checked against its column's spec and named by its table:
+  // system.species[1].mass. The checks across species (sums, counts, names) are validate.cpp's.
+  void read_species(const toml::array& tables) {
+    static const std::vector<std::string> keys{"name", "mass", "sigma", "fraction", "N"};
+    const std::size_t errors_before = errors.size();
+    std::map<std::string, std::vector<const toml::node*>> columns;
+    for (std::size_t i = 0; i < tables.size(); ++i) {
+      const toml::node& item = *tables.get(i);
+      const auto* table = item.as_table();
+      if (!table) {
+        errors.push_back(
+            fmt::format("system.species[{}] = {} must be a table ([[system.species]] with keys {}), not "
+                        "{}{}",
+                        i, text_of(item), join(keys), type_name(item), where(item)));
+        bad.insert("system.species.name");
+        continue;
+      }
+      for (auto&& [k, node] : *table) {
+        const std::string leaf(k.str());
+        if (std::find(keys.begin(), keys.end(), leaf) == keys.end()) {
+          const std::string guess = suggestion(leaf, keys);
+          errors.push_back(fmt::format("unknown key \"system.species[{}].{}\"{}; [[system.species]] allows: {}{}", i,
+                                       leaf, guess.empty() ? "" : " (did you mean \"" + guess + "\"?)", join(keys),
+                                       where(node)));
+          bad.insert("system.species.name");
+          continue;
+        }
+        auto& column = columns[leaf];
+        column.resize(tables.size(), nullptr);
+        column[i] = &node;
+      }
+    }
+    for (const auto& leaf : keys) {
+      const KeySpec& spec = *find_key("system.species." + leaf);
+      const auto found = columns.find(leaf);
+      if (found == columns.end()) continue;
+      given.insert(spec.path);
+      std::vector<double> numbers;
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < tables.size(); ++i) {
+        const toml::node* n = found->second[i];
+        const std::string item = fmt::format("system.species[{}].{}", i, leaf);
+        if (!n) {
+          fail(spec, fmt::format("{} is missing: give `{}` for every species or for none{}", item, leaf,
+                                 where(*tables.get(i))));
+          continue;
+        }
+        if (spec.kind == Kind::string_list) {
+          if (const auto s = n->as_string())
+            names.push_back(s->get());
+          else
+            fail(spec, fmt::format("{} = {} has the wrong type: expected a string, got {}{}", item, text_of(*n),
+                                   type_name(*n), where(*n)));
+          continue;
+        }
+        double x;
+        if (auto f = n->as_floating_point())
+          x = f->get();
+        else if (auto k = n->as_integer())
+          x = static_cast<double>(k->get());
+        else {
+          fail(spec, fmt::format("{} = {} has the wrong type: expected a number, got {}{}", item, text_of(*n),
+                                 type_name(*n), where(*n)));
+          continue;
+        }
+        if (!std::isfinite(x) || !spec.admits(x)) {
+          fail(spec, fmt::format("{} = {} is outside {}{}", item, text_of(*n), spec.interval_text(), where(*n)));
+          continue;
+        }
+        if (leaf == "N" && x != std::floor(x)) {
+          fail(spec, fmt::format("{} = {} is not a whole number of particles{}", item, text_of(*n), where(*n)));
+          continue;
+        }
+        numbers.push_back(x);
+      }
+      if (errors.size() != errors_before) continue;
+      if (spec.kind == Kind::string_list)
+        values[spec.path] = std::move(names);
+      else
+        values[spec.path] = std::move(numbers);
+    }
+    if (tables.size() > 0 && !columns.count("name") && errors.size() == errors_before)
+      fail(*find_key("system.species.name"), "system.species[0].name is missing: every species needs a name");
+    for (const char* leaf : {"mass", "sigma"})
+      if (tables.size() > 0 && !columns.count(leaf) && errors.size() == errors_before)
+        fail(*find_key(std::string("system.species.") + leaf),
+             fmt::format("system.species[0].{} is missing: give every species its {}", leaf, leaf));
+  }
+
+  // A symmetric matrix written as an array of rows (`production.r = [[0.9, 0.85], [0.85, 0.8]]`),
+  // stored row-major in `spec`; its shape and symmetry are checked against the species in
+  // validate.cpp. Entries are named `key`[i][j].
+  void read_matrix(const KeySpec& spec, const std::string& key, const toml::array& rows) {
+    given.insert(spec.path);
+    const std::size_t errors_before = errors.size();
+    std::vector<double> out;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const toml::node& row = *rows.get(i);
+      const auto* a = row.as_array();
+      if (!a) {
+        fail(spec, fmt::format("{}[{}] = {} must be a row of numbers: {} is a number or a matrix, one row per "
+                               "species, e.g. [[0.9, 0.85], [0.85, 0.8]]{}",
+                               key, i, text_of(row), key, where(row)));
+        continue;
+      }
+      if (a->size() != rows.size()) {
+        fail(spec, fmt::format("{}[{}] has {} entries but {} has {} rows: the matrix must be square, one row and "
+                               "column per species{}",
+                               key, i, a->size(), key, rows.size(), where(row)));
+        continue;
+      }
+      for (std::size_t j = 0; j < a->size(); ++j) {
+        const toml::node& n = *a->get(j);
+        double x;
+        if (auto f = n.as_floating_point())
+          x = f->get();
+        else if (auto k = n.as_integer())
+          x = static_cast<double>(k->get());
+        else {
+          fail(spec, fmt::format("{}[{}][{}] = {} has the wrong type: expected a float, got {}{}", key, i, j,
+                                 text_of(n), type_name(n), where(n)));
+          continue;
+        }
+        if (!std::isfinite(x) || !spec.admits(x)) {
+          fail(spec,
+               fmt::format("{}[{}][{}] = {} is outside {}{}", key, i, j, text_of(n), spec.interval_text(), where(n)));
+          continue;
+        }
+        out.push_back(x);
+      }
+    }
+    if (errors.size() == errors_before) values[spec.path] = std::move(out);
   }
 
   void unknown(const std::string& path, const std::string& table, const toml::node& node) {

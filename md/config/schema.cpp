@@ -207,6 +207,14 @@ Condition edmd_solver() {
   return {[](const RunConfig& c) { return c.system.solver == Solver::edmd; }, "`system.solver` = \"edmd\"",
           "system.solver"};
 }
+Condition no_species() {
+  return {[](const RunConfig& c) { return !c.system.has_species(); }, "`system.species` is not given",
+          "system.species.name"};
+}
+Condition with_species() {
+  return {[](const RunConfig& c) { return c.system.has_species(); }, "`system.species` is given",
+          "system.species.name"};
+}
 Condition dsmc_kernel(DsmcKernel k, const char* text) {
   return {[k](const RunConfig& c) { return c.system.solver == Solver::dsmc && c.dsmc.kernel == k; }, text, ""};
 }
@@ -387,13 +395,19 @@ std::vector<KeySpec> build_schema() {
                   .above(0.0)
                   .when_absent("a cube of density `system.n`"));
   k.push_back(Key("system.sigma", HAFF_FIELD(system.sigma))
-                  .doc("Particle diameter (the unit of length).")
+                  .doc("Particle diameter (the unit of length). A mixture gives each species its own "
+                       "(`system.species`) instead.")
                   .above(0.0)
-                  .why("1: lengths are measured in diameters."));
+                  .why("1: lengths are measured in diameters.")
+                  .used_when(no_species())
+                  .refused_when_unused());
   k.push_back(Key("system.mass", HAFF_FIELD(system.mass))
-                  .doc("Particle mass (the unit of mass).")
+                  .doc("Particle mass (the unit of mass). A mixture gives each species its own "
+                       "(`system.species`) instead.")
                   .above(0.0)
-                  .why("1: masses are measured in particle masses, so T = <v^2>/d."));
+                  .why("1: masses are measured in particle masses, so T = <v^2>/d.")
+                  .used_when(no_species())
+                  .refused_when_unused());
   k.push_back(Key("system.seed", HAFF_FIELD(system.seed))
                   .doc("Seed of the random streams. Realisation k uses the stream keyed on (seed, k), so a given "
                        "seed and realisation index give the same trajectory on any thread count or machine.")
@@ -415,6 +429,42 @@ std::vector<KeySpec> build_schema() {
                        "then only sets the density; placement plays no part.")
                   .why("\"edmd\": the paper's method; DSMC is the reference that separates kinetic theory's "
                        "approximations from the correlations of the real gas."));
+
+  // [system.species]: written as an array of tables, one per species, and held by column
+  // (md/config/load.cpp reads the tables; md/config/species.hpp the columns).
+  const std::string species_form =
+      " Written as one `[[system.species]]` table per species (`name`, `mass`, `sigma`, and `fraction` or `N`); "
+      "the stored configuration keeps the columns, one entry per species in the order of the tables.";
+  k.push_back(Key("system.species.name", HAFF_FIELD(system.species_name))
+                  .doc("A mixture: the name of each species (distinct, not empty), which the output file's "
+                       "attributes carry. Species 2 is the reference of the theory's ratios (docs/theory.md section "
+                       "14)." +
+                       species_form)
+                  .when_absent("one species of `system.mass` and `system.sigma`"));
+  k.push_back(Key("system.species.mass", HAFF_FIELD(system.species_mass))
+                  .doc("A mixture: the mass of each species." + species_form)
+                  .above(0.0)
+                  .when_absent("one species of `system.mass`"));
+  k.push_back(Key("system.species.sigma", HAFF_FIELD(system.species_sigma))
+                  .doc("A mixture: the diameter of each species; a pair collides at sigma_ij = (sigma_i + sigma_j)/2, "
+                       "and the packing fraction counts every species' diameter." +
+                       species_form)
+                  .above(0.0)
+                  .when_absent("one species of `system.sigma`"));
+  k.push_back(Key("system.species.fraction", HAFF_FIELD(system.species_fraction))
+                  .doc("A mixture: the mole fraction of each species, summing to 1 (within 1e-9); the counts are "
+                       "the nearest integers to fraction N with the same sum (largest remainders), each at least 1. "
+                       "Give either `fraction` or `N` for every species." +
+                       species_form)
+                  .above(0.0)
+                  .at_most(1.0)
+                  .when_absent("the counts `system.species.N`"));
+  k.push_back(Key("system.species.N", HAFF_FIELD(system.species_N))
+                  .doc("A mixture: the number of particles of each species, whole numbers of at least 1 summing to "
+                       "`system.N`. Give either `fraction` or `N` for every species." +
+                       species_form)
+                  .at_least(1.0)
+                  .when_absent("the fractions `system.species.fraction`"));
 
   // [initial]
   k.push_back(Key("initial.T0", HAFF_FIELD(initial.T0))
@@ -454,10 +504,21 @@ std::vector<KeySpec> build_schema() {
                   .why("\"constant\": the paper's rule (its Eq. 1)."));
   k.push_back(Key("production.r", HAFF_FIELD(production.r))
                   .doc("Normal restitution coefficient; 1 is elastic. Not given with `production.rule` = "
-                       "\"viscoelastic\", whose restitution depends on the impact speed.")
+                       "\"viscoelastic\", whose restitution depends on the impact speed. With `system.species` "
+                       "a number (every pair) or a symmetric matrix, one row per species in the order of the "
+                       "tables: `r = [[0.9, 0.85], [0.85, 0.8]]` (stored as `production.r_matrix`).")
                   .above(0.0)
                   .at_most(1.0)
                   .required()
+                  .refused_when_unused());
+  k.push_back(Key("production.r_matrix", HAFF_FIELD(production.r_matrix))
+                  .doc("A mixture's restitution of every pair of species, row-major (S x S entries for S species, "
+                       "symmetric): what `production.r = [[...], ...]` is stored as. When set it gives every pair's "
+                       "restitution and the number `production.r` is not read.")
+                  .above(0.0)
+                  .at_most(1.0)
+                  .when_absent("every pair has the number `production.r`")
+                  .used_when(with_species())
                   .refused_when_unused());
   k.push_back(Key("production.t_c", HAFF_FIELD(production.t_c))
                   .doc("TC-model duration: a collision of a particle that collided less than t_c ago is elastic. "
@@ -520,6 +581,15 @@ std::vector<KeySpec> build_schema() {
                   .doc("Distribution of the components of xi: \"uniform\" on [-1/2, 1/2] or \"gaussian\" of the "
                        "same variance 1/12.")
                   .why("\"uniform\": the paper's scheme."));
+  k.push_back(Key("thermostat.noise_scaling", HAFF_FIELD(thermostat.noise_scaling))
+                  .doc("How the white noise acts on a mixture's species: \"force\" (the same random force on every "
+                       "particle, so a kick is v_i += sqrt(A dt) xi mbar/m_i with mbar the mean mass; Barrat and "
+                       "Trizac, Granular Matter 4, 57 (2002)) or \"velocity\" (the same kick v_i += sqrt(A dt) xi "
+                       "for every particle; Pagnani, Marconi and Puglisi, PRE 66, 051304 (2002)); then the "
+                       "mass-averaged velocity is removed. The two give different temperature ratios "
+                       "(docs/theory.md section 14). One species: the same kicks either way.")
+                  .why("\"force\": a physical bath (a vibrating wall, an air flow) exerts forces, not velocity "
+                       "changes."));
 
   // [dsmc]
   k.push_back(Key("dsmc.kernel", HAFF_FIELD(dsmc.kernel))
@@ -531,7 +601,9 @@ std::vector<KeySpec> build_schema() {
                   .used_when(dsmc_solver()));
   k.push_back(Key("dsmc.chi", HAFF_FIELD(dsmc.chi))
                   .doc("Enskog factor of the hard-sphere rate, a constant (the pair correlation at contact of a "
-                       "homogeneous gas); 1 gives the Boltzmann equation.")
+                       "homogeneous gas); 1 gives the Boltzmann equation. With `system.species` it is every "
+                       "pair's; left out, each pair has its own chi_ij (Boublik-Mansoori-Carnahan-Starling-Leland "
+                       "in 3D, Jenkins-Mancini in 2D; theory/closed_form/mixture_statics.hpp).")
                   .above(0.0)
                   .when_absent("the contact value at the packing fraction of `system.n` (Carnahan-Starling in 3D, "
                                "Henderson in 2D), as in the kinetic theory")
@@ -777,6 +849,8 @@ const std::vector<std::string>& sections() {
 
 std::string section_doc(std::string_view section) {
   if (section == "system") return "The particles and the periodic box.";
+  if (section == "system.species")
+    return "A mixture: one `[[system.species]]` table per species (docs/dsmc.md, \"Mixtures\"). DSMC only for now.";
   if (section == "initial") return "The initial state, before equilibration.";
   if (section == "equilibration") return "The elastic phase that prepares the state production starts from.";
   if (section == "production") return "The measured phase: collision rule and when to stop.";

@@ -13,6 +13,7 @@
 #include "md/common/marks.hpp"
 #include "md/config/engine_scheme.hpp"
 #include "md/config/schema.hpp"
+#include "md/config/species.hpp"
 #include "md/config/work_estimate.hpp"
 #include "md/edmd/box_limits.hpp"
 #include "md/edmd/cells.hpp"
@@ -55,12 +56,45 @@ bool regular(const GridConfig& g) {
 
 }  // namespace
 
+// The species of a mixture when their columns agree (sizes, counts from fractions, the matrix's
+// size), else nullopt: what resolve() may use before validation reports the problem.
+std::optional<SpeciesTable> usable_species(const RunConfig& c) {
+  const auto& s = c.system;
+  if (!s.has_species() || !s.species_mass || !s.species_sigma || (!s.species_fraction == !s.species_N))
+    return std::nullopt;
+  const std::size_t S = s.species_name->size();
+  if (S < 1 || s.species_mass->size() != S || s.species_sigma->size() != S ||
+      (s.species_fraction && s.species_fraction->size() != S) || (s.species_N && s.species_N->size() != S))
+    return std::nullopt;
+  if (c.production.r_matrix && c.production.r_matrix->size() != S * S) return std::nullopt;
+  if (s.N < 1) return std::nullopt;
+  auto t = species_table(c);
+  for (auto n : t.count)
+    if (n < 1) return std::nullopt;
+  return t;
+}
+
 // The default kick interval needs a steady state (0 < r < 1) and valid system parameters; when they
 // are out of range the key stays absent and validation reports the real error.
 void resolve_kick_interval(RunConfig& c) {
   if (c.thermostat.dt || !find_key("thermostat.dt")->used_when->holds(c)) return;
-  const double r = c.production.r;
-  const double sigma = c.system.sigma, mass = c.system.mass, A = c.thermostat.A;
+  double r = c.production.r;
+  double sigma = c.system.sigma, mass = c.system.mass;
+  const double A = c.thermostat.A;
+  if (c.system.has_species()) {
+    // A mixture: the mole-fraction means of the diameter, the mass and the pair restitution
+    // (the default is a scale, 0.1 mean free times; validation reports inconsistent species).
+    const auto t = usable_species(c);
+    if (!t) return;
+    const auto x = t->fractions();
+    const std::size_t S = t->size();
+    sigma = mass = r = 0.0;
+    for (std::size_t i = 0; i < S; ++i) {
+      sigma += x[i] * t->sigma[i];
+      mass += x[i] * t->mass[i];
+      for (std::size_t j = 0; j < S; ++j) r += x[i] * x[j] * t->restitution[i * S + j];
+    }
+  }
   if (!(r > 0.0 && r < 1.0) || !(sigma > 0.0) || !(mass > 0.0) || !(A > 0.0) || c.system.N < 2) return;
   if (c.system.d != 2 && c.system.d != 3) return;
   double n = 0.0;
@@ -81,7 +115,19 @@ void resolve_kick_interval(RunConfig& c) {
 // validation to report.
 void resolve_dsmc(RunConfig& c) {
   if (c.system.solver != Solver::dsmc || (c.system.d != 2 && c.system.d != 3)) return;
-  const double sigma = c.system.sigma, mass = c.system.mass;
+  double sigma = c.system.sigma, mass = c.system.mass;
+  if (c.system.has_species()) {
+    // The Maxwell kernel's default frequency for a mixture: the hard-sphere value of the
+    // mole-fraction mean diameter and mass (a scale; every pair collides at the same rate).
+    const auto t = usable_species(c);
+    if (!t) return;
+    const auto x = t->fractions();
+    sigma = mass = 0.0;
+    for (std::size_t i = 0; i < t->size(); ++i) {
+      sigma += x[i] * t->sigma[i];
+      mass += x[i] * t->mass[i];
+    }
+  }
   if (!(sigma > 0.0) || !(mass > 0.0) || c.system.N < 1) return;
   double n = 0.0;
   try {
@@ -91,7 +137,8 @@ void resolve_dsmc(RunConfig& c) {
   }
   const double phi = theory::closed_form::packing_fraction(static_cast<int>(c.system.d), n, sigma);
   if (!(n > 0.0) || !std::isfinite(n) || !(phi < close_packing_fraction(static_cast<int>(c.system.d)))) return;
-  if (c.dsmc.kernel == DsmcKernel::hard_sphere && !c.dsmc.chi)
+  // A mixture's pairs each have their own chi_ij when dsmc.chi is left out (md/run/solvers.hpp).
+  if (c.dsmc.kernel == DsmcKernel::hard_sphere && !c.dsmc.chi && !c.system.has_species())
     c.dsmc.chi = theory::closed_form::contact_value(static_cast<int>(c.system.d), phi);
   if (c.dsmc.kernel == DsmcKernel::maxwell && !c.dsmc.maxwell_frequency && c.initial.T0 > 0.0 &&
       std::isfinite(c.initial.T0))
@@ -129,6 +176,7 @@ class Checks {
 
   std::vector<std::string> run() {
     const std::size_t before = errors_.size();
+    species();
     system();
     system_ok_ = errors_.size() == before;
     production();
@@ -178,8 +226,10 @@ class Checks {
       return;
     }
     const auto edges = s.box_edges();
+    const double largest =
+        s.has_species() && species_ok_ ? *std::max_element(s.species_sigma->begin(), s.species_sigma->end()) : s.sigma;
     for (std::size_t i = 0; i < edges.size(); ++i) {
-      if (edges[i] > 2.0 * s.sigma) continue;
+      if (edges[i] > 2.0 * largest) continue;
       // Within 2 sigma a particle could meet two periodic images of the same neighbour at once.
       if (s.box)
         error(fmt::format("system.box[{}] = {} must exceed 2 system.sigma = {} (one periodic image per pair)", i,
@@ -191,9 +241,12 @@ class Checks {
                         format_real(edges[i]), s.N, format_real(*s.n), format_real(2.0 * s.sigma)));
       return;
     }
-    const double phi = packing_fraction_in_box(s.d, static_cast<double>(s.N), s.sigma, edges);
-    const std::string source = s.box ? "system.N, system.box and system.sigma"
-                                     : fmt::format("system.n = {} and system.sigma", format_real(*s.n));
+    const bool mixture = s.has_species() && species_ok_;
+    const double phi =
+        mixture ? s.packing_fraction() : packing_fraction_in_box(s.d, static_cast<double>(s.N), s.sigma, edges);
+    const std::string diameters = mixture ? "the diameters of system.species" : "system.sigma";
+    const std::string source = s.box ? "system.N, system.box and " + diameters
+                                     : fmt::format("system.n = {} and {}", format_real(*s.n), diameters);
     if (phi >= close_packing_fraction(s.d)) {
       error(fmt::format("{} give packing fraction {}, {} close packing {} in d = {}", source, format_real(phi),
                         phi > close_packing_fraction(s.d) ? "above" : "at", format_real(close_packing_fraction(s.d)),
@@ -207,11 +260,159 @@ class Checks {
     }
   }
 
+  bool species_ok_ = false;  // system.species is given and consistent
+
+  // A mixture ([[system.species]]): consistent columns, one style of amounts, counts of at least
+  // one particle summing to system.N, distinct names, a square symmetric restitution matrix; the
+  // solvers and rules that take a mixture.
+  void species() {
+    const auto& s = c_.system;
+    const auto& matrix = c_.production.r_matrix;
+    if (!s.has_species()) {
+      for (const auto& [key, set] : {std::pair{"system.species.mass", s.species_mass.has_value()},
+                                     std::pair{"system.species.sigma", s.species_sigma.has_value()},
+                                     std::pair{"system.species.fraction", s.species_fraction.has_value()},
+                                     std::pair{"system.species.N", s.species_N.has_value()}})
+        if (set && clean({key}))
+          error(fmt::format("{} is given without system.species.name: name every species", key), {key});
+      return;
+    }
+    const std::vector<std::string> columns{"system.species.name", "system.species.mass", "system.species.sigma",
+                                           "system.species.fraction", "system.species.N"};
+    for (const auto& key : columns)
+      if (!clean({key})) return;
+    const std::size_t S = s.species_name->size();
+    if (S < 2) {
+      error(fmt::format("system.species has {} species: a mixture needs at least two (one species is "
+                        "system.mass and system.sigma)",
+                        S),
+            {"system.species.name"});
+      return;
+    }
+    if (S > 255) {
+      error(fmt::format("system.species has {} species: at most 255 (each particle's species is one byte)", S),
+            {"system.species.name"});
+      return;
+    }
+    bool ok = true;
+    auto column = [&](const char* key, const std::optional<std::vector<double>>& v, bool needed) {
+      if (!v) {
+        if (needed) {
+          error(fmt::format("{} is missing: give every species its {}", key, std::string(key).substr(15)), {key});
+          ok = false;
+        }
+        return;
+      }
+      if (v->size() != S) {
+        error(fmt::format("{} has {} entries but system.species.name has {}: one per species", key, v->size(), S),
+              {key});
+        ok = false;
+      }
+    };
+    column("system.species.mass", s.species_mass, true);
+    column("system.species.sigma", s.species_sigma, true);
+    column("system.species.fraction", s.species_fraction, false);
+    column("system.species.N", s.species_N, false);
+    for (std::size_t i = 0; i < S; ++i) {
+      const auto& n = (*s.species_name)[i];
+      if (n.empty()) {
+        error(fmt::format("system.species[{}].name is empty: name every species", i), {"system.species.name"});
+        ok = false;
+      }
+      for (std::size_t j = 0; j < i; ++j)
+        if ((*s.species_name)[j] == n && !n.empty()) {
+          error(fmt::format("system.species[{}].name = {} is also the name of system.species[{}]: names must be "
+                            "distinct",
+                            i, quote_toml(n), j),
+                {"system.species.name"});
+          ok = false;
+        }
+    }
+    if (s.species_fraction && s.species_N) {
+      error(
+          "system.species gives both fraction and N: give the amounts in one style for every species, fractions "
+          "(summing to 1) or counts (summing to system.N)",
+          {"system.species.fraction", "system.species.N"});
+      return;
+    }
+    if (!s.species_fraction && !s.species_N) {
+      error("system.species gives neither fraction nor N: give every species a fraction (summing to 1) or a count N",
+            {"system.species.fraction"});
+      return;
+    }
+    if (!ok) return;
+    if (s.species_fraction) {
+      const double sum = std::accumulate(s.species_fraction->begin(), s.species_fraction->end(), 0.0);
+      if (!(std::abs(sum - 1.0) <= 1e-9)) {
+        error(fmt::format("system.species.fraction sums to {}, not 1 (beyond round-off, 1e-9): the mole fractions "
+                          "of the species must add up to 1",
+                          format_real(sum)),
+              {"system.species.fraction"});
+        return;
+      }
+      if (clean({"system.N"})) {
+        const auto counts = species_counts(s.N, *s.species_fraction);
+        for (std::size_t i = 0; i < S; ++i)
+          if (counts[i] < 1) {
+            error(fmt::format("system.species[{}].fraction = {} gives no particle of species {} among system.N = {}: "
+                              "raise the fraction or N",
+                              i, format_real((*s.species_fraction)[i]), quote_toml((*s.species_name)[i]), s.N),
+                  {"system.species.fraction"});
+            return;
+          }
+      }
+    } else {
+      const double sum = std::accumulate(s.species_N->begin(), s.species_N->end(), 0.0);
+      if (clean({"system.N"}) && sum != static_cast<double>(s.N)) {
+        error(fmt::format("system.species.N sums to {} particles but system.N = {}: the counts must add up to N",
+                          format_real(sum), s.N),
+              {"system.species.N", "system.N"});
+        return;
+      }
+    }
+    if (matrix && clean({"production.r_matrix"})) {
+      if (matrix->size() != S * S) {
+        const auto rows = static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(matrix->size()))));
+        error(fmt::format("production.r is a {} x {} matrix but system.species has {} species: one row and column "
+                          "per species",
+                          rows, rows, S),
+              {"production.r_matrix"});
+        return;
+      }
+      for (std::size_t i = 0; i < S; ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          if ((*matrix)[i * S + j] != (*matrix)[j * S + i]) {
+            error(fmt::format("production.r is not symmetric: production.r[{}][{}] = {} but production.r[{}][{}] = "
+                              "{} (the restitution of a pair does not depend on the order of its partners)",
+                              i, j, format_real((*matrix)[i * S + j]), j, i, format_real((*matrix)[j * S + i])),
+                  {"production.r_matrix"});
+            return;
+          }
+    }
+    species_ok_ = true;
+    // What takes a mixture so far: DSMC, constant restitution, global white-noise kicks.
+    if (s.solver == Solver::edmd && clean({"system.solver"}))
+      error(
+          "system.species is not available with system.solver = \"edmd\" yet: the event-driven engines simulate "
+          "one species; use system.solver = \"dsmc\"",
+          {"system.solver"});
+    if (c_.production.rule != CollisionRule::of<ConstantRestitution>() && clean({"production.rule"}))
+      error(fmt::format("production.rule = {} is not available with system.species: a mixture has constant "
+                        "restitution (a number or one per pair of species, production.r) for now",
+                        quote_toml(name(c_.production.rule))),
+            {"production.rule"});
+    if (c_.thermostat.kind == ThermostatKind::of<WhiteNoisePoisson<3>>() && clean({"thermostat.kind"}))
+      error(
+          "thermostat.kind = \"white_noise_poisson\" is not available with system.species: a mixture is heated by "
+          "global kicks (thermostat.kind = \"white_noise\", with thermostat.noise_scaling)",
+          {"thermostat.kind"});
+  }
+
   // The value of the key a condition is on, as a message quotes it: production.rule = "tc".
   std::string current(const Condition& condition) const {
     const KeySpec* subject = find_key(condition.subject);
-    return subject && subject->get(c_) ? fmt::format("{} = {}", condition.subject, format_value(*subject->get(c_)))
-                                       : condition.text;
+    if (subject && !subject->get(c_)) return fmt::format("no {}", condition.subject);
+    return subject ? fmt::format("{} = {}", condition.subject, format_value(*subject->get(c_))) : condition.text;
   }
 
   // Keys given where they may not be: refused when unused (a rule's parameter under another

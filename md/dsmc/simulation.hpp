@@ -123,6 +123,7 @@ class Simulation {
       q_[i].v = velocities[i];
     }
     setup();
+    if (!p_.mixture.empty()) setup_mixture();
     rule_.resize(n_);
     fill_pairs();
     energy_ = kinetic_energy();  // V_ref = 0 until the first refresh
@@ -154,7 +155,19 @@ class Simulation {
     q.validate(Kernel::kind == KernelKind::maxwell);
     rule_.set_restitution(r);
     p_ = q;
+    if (mixture_) std::fill(p_.mixture.restitution.begin(), p_.mixture.restitution.end(), r);
   }
+  // A mixture's restitution of every pair of species (row-major S x S, symmetric).
+  void set_restitution_matrix(const std::vector<double>& r) {
+    if (!mixture_) throw std::logic_error("set_restitution_matrix: the simulation has one species");
+    MixtureParameters m = p_.mixture;
+    m.restitution = r;
+    m.validate(n_);
+    p_.mixture = std::move(m);
+  }
+  [[nodiscard]] bool is_mixture() const { return mixture_; }
+  // The species of particle i (0 with one species).
+  [[nodiscard]] std::size_t species(std::size_t i) const { return mixture_ ? species_[i] : 0; }
   [[nodiscard]] Rule& rule() { return rule_; }
   [[nodiscard]] const Rule& rule() const { return rule_; }
 
@@ -246,6 +259,11 @@ class Simulation {
       }
       folded_.attach(arrays);
     }
+    if (mixture_) {
+      View<D> v(arrays, n_, box_, mean_sigma_, mean_mass_, t, ctr_);
+      v.set_species(SpeciesArray{species_.data(), p_.mixture.mass.data(), S_});
+      return v;
+    }
     View<D> v(arrays, n_, box_, p_.sigma, p_.mass, t, ctr_);
     if constexpr (requires { rule_.spins(); }) v.set_spins(rule_.spins());
     return v;
@@ -299,7 +317,9 @@ class Simulation {
   // The candidate rate for the current majorant. The pending candidate stays valid only while the
   // rate is unchanged, so a change restarts the process (restart_clock_at) at the current time.
   void set_rate() {
-    if constexpr (Kernel::rate_depends_on_g) {
+    if (mixture_) {
+      rate_ = mixture_rate();
+    } else if constexpr (Kernel::rate_depends_on_g) {
       const double ra = majorant_.rate_a(rate_constant_, n_);
       const double rb = majorant_.rate_b(rate_constant_);
       rate_ = ra + rb;
@@ -326,6 +346,10 @@ class Simulation {
   }
   // Exact speed bound, new split speed and fast list (hard spheres).
   void refresh_bound() {
+    if (mixture_) {
+      mixture_refresh();
+      return;
+    }
     if constexpr (Kernel::rate_depends_on_g) {
       energy_ = 0.5 * p_.mass * majorant_.template refresh<D>(q_, temperature_estimate());
       refresh_energy_low_ = energy_ / refresh_cooling;
@@ -372,6 +396,21 @@ class Simulation {
   }
 
   void collide(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2);
+  // --- a mixture (md/dsmc/simulation_mixture.hpp) ---
+  void setup_mixture();
+  RunResult run_mixture();
+  void collide_mixture(std::uint32_t i, std::uint32_t j, const Vec<D>& g, double g2);
+  void global_action_mixture(double t);
+  void mixture_refresh();
+  [[nodiscard]] double mixture_rate();
+  [[nodiscard]] bool mixture_raise_bound(std::uint32_t i) {
+    const std::uint8_t s = species_[i];
+    double w2 = 0.0;
+    for (int k = 0; k < D; ++k) w2 += (q_[i].v[k] - u_ref_[k]) * (q_[i].v[k] - u_ref_[k]);
+    if (!(w2 > bound_[s] * bound_[s])) return false;
+    bound_[s] = std::sqrt(w2);
+    return true;
+  }
   bool on_collision_mark(StopReason& reason);
   bool on_time_mark(StopReason& reason, bool& restarted);
   void global_action(double t);
@@ -455,6 +494,24 @@ class Simulation {
   // Per-particle thermostat events: a binary min-heap of (time, particle), one entry per particle.
   std::vector<std::pair<double, std::uint32_t>> heap_;
 
+  // A mixture (p_.mixture): each particle's species, and the candidate classes of the majorant
+  // scheme, one per pair of species (docs/dsmc.md, "Mixtures").
+  struct PairClass {
+    std::uint8_t a = 0, b = 0;  // species, a <= b
+    double weight = 0.0;        // chi_ab sigma_T(sigma_ab) W_ab: the class's rate per unit of |g| bound
+    double sigma = 0.0;         // sigma_ab
+    double cumulative = 0.0;    // sum of the rates of the classes up to this one
+  };
+  bool mixture_ = false;
+  std::size_t S_ = 1;
+  std::vector<std::uint8_t> species_;                                  // per particle, identity order
+  std::vector<std::uint32_t> first_;                                   // first particle of each species
+  std::vector<std::uint32_t> threshold_species_, threshold_species1_;  // Lemire thresholds of N_s and N_s - 1
+  std::vector<PairClass> classes_;
+  std::vector<double> bound_;  // per species: a bound on |v - u_ref| (hard spheres)
+  Vec<D> u_ref_{};             // the mass-averaged velocity at the last refresh
+  double mean_mass_ = 1.0, mean_sigma_ = 1.0;
+
   std::vector<Observer<D>*> observers_;
   std::vector<Observer<D>*> collision_observers_;
   StopCondition stop_{};
@@ -465,3 +522,4 @@ class Simulation {
 }  // namespace haff::md::dsmc
 
 #include "md/dsmc/simulation_impl.hpp"
+#include "md/dsmc/simulation_mixture.hpp"

@@ -22,6 +22,7 @@ RunResult Simulation<D, Kernel, Thermostat, Rule>::run(const StopCondition& stop
     if (on_time_mark(reason, restarted)) return {reason};
   }
   if (ctr_.events >= stop_.events) return {StopReason::events};
+  if (mixture_) return run_mixture();
   for (;;) {
     if (next_candidate(reason)) return {reason};
     ++ctr_.events;
@@ -172,7 +173,10 @@ bool Simulation<D, Kernel, Thermostat, Rule>::on_time_mark(StopReason& reason, b
   if constexpr (Thermostat::has_particle_events) particle_kicks_until(t, rate_changed);
   if constexpr (Thermostat::has_global_actions) {
     if (thermo_.next_global_time() <= t) {
-      global_action(t);
+      if (mixture_)
+        global_action_mixture(t);
+      else
+        global_action(t);
       rate_changed = Kernel::rate_depends_on_g;
     }
   }
@@ -325,6 +329,19 @@ StateArrays Simulation<D, Kernel, Thermostat, Rule>::save_state() const {
     s.put("particles/position", std::move(x), D);
     s.put("particles/local_time", tx_);
   }
+  if (mixture_) {
+    const auto& m = p_.mixture;
+    std::vector<double> par;
+    for (const auto* column : {&m.mass, &m.sigma, &m.chi, &m.restitution})
+      par.insert(par.end(), column->begin(), column->end());
+    par.push_back(static_cast<double>(m.scaling));
+    s.put("dsmc/mixture", std::move(par));
+    s.put("dsmc/mixture_counts", std::vector<std::uint64_t>(m.count.begin(), m.count.end()));
+    std::vector<double> bounds(u_ref_.begin(), u_ref_.end());
+    bounds.insert(bounds.end(), bound_.begin(), bound_.end());
+    s.put("dsmc/mixture_bounds", std::move(bounds));
+    s.put("particles/species", std::vector<std::uint64_t>(species_.begin(), species_.end()));
+  }
   thermo_.save(s);
   rule_.save(s);
   return s;
@@ -358,6 +375,31 @@ void Simulation<D, Kernel, Thermostat, Rule>::load_state(const StateArrays& s) {
   const auto& clock = s.get<double>("dsmc/clock", 8);
   now_ = clock[3];
   setup();
+  mixture_ = false;
+  if (s.has("dsmc/mixture_counts")) {
+    const auto& counts = s.get<std::uint64_t>("dsmc/mixture_counts");
+    const std::size_t S = counts.size();
+    const auto& mix = s.get<double>("dsmc/mixture", 2 * S + 2 * S * S + 1);
+    MixtureParameters m;
+    m.mass.assign(mix.begin(), mix.begin() + static_cast<std::ptrdiff_t>(S));
+    m.sigma.assign(mix.begin() + static_cast<std::ptrdiff_t>(S), mix.begin() + static_cast<std::ptrdiff_t>(2 * S));
+    m.chi.assign(mix.begin() + static_cast<std::ptrdiff_t>(2 * S),
+                 mix.begin() + static_cast<std::ptrdiff_t>(2 * S + S * S));
+    m.restitution.assign(mix.begin() + static_cast<std::ptrdiff_t>(2 * S + S * S),
+                         mix.begin() + static_cast<std::ptrdiff_t>(2 * S + 2 * S * S));
+    m.scaling = static_cast<NoiseScaling>(static_cast<int>(mix.back()));
+    for (auto c : counts) m.count.push_back(static_cast<std::uint32_t>(c));
+    m.validate(n_);
+    p_.mixture = std::move(m);
+    setup_mixture();
+    const auto& species = s.get<std::uint64_t>("particles/species", n_);
+    for (std::size_t i = 0; i < n_; ++i)
+      if (species[i] != species_[i])
+        throw std::runtime_error("checkpoint: particles/species does not match the counts");
+    const auto& bounds = s.get<double>("dsmc/mixture_bounds", D + S);
+    for (int k = 0; k < D; ++k) u_ref_[k] = bounds[static_cast<std::size_t>(k)];
+    for (std::size_t k = 0; k < S; ++k) bound_[k] = bounds[D + k];
+  }
   const auto& fast = s.get<std::uint64_t>("dsmc/fast");
   for (auto f : fast)
     if (f >= n_) throw std::runtime_error("checkpoint: dsmc/fast out of range");

@@ -52,6 +52,39 @@ std::vector<Vec<D>> draw_velocities(std::size_t n, VelocityDistribution dist, do
   return v;
 }
 
+template <int D>
+std::vector<Vec<D>> draw_mixture_velocities(const std::vector<double>& masses, VelocityDistribution dist, double T0,
+                                            std::uint64_t seed, std::uint64_t realisation) {
+  const std::size_t n = masses.size();
+  std::vector<Vec<D>> v = draw_velocities<D>(n, dist, T0, 1.0, seed, realisation);
+  Vec<D> P{};
+  double M = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(masses[i] > 0.0)) throw std::invalid_argument(fmt::format("the mass m must be positive, got {}", masses[i]));
+    const double f = 1.0 / std::sqrt(masses[i]);
+    for (int k = 0; k < D; ++k) {
+      v[i][k] *= f;
+      P[k] += masses[i] * v[i][k];
+    }
+    M += masses[i];
+  }
+  double e = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < D; ++k) {
+      v[i][k] -= P[k] / M;
+      e += masses[i] * v[i][k] * v[i][k];
+    }
+  const double scale = std::sqrt(T0 * static_cast<double>(D * n) / e);
+  for (auto& vi : v)
+    for (auto& c : vi) c *= scale;
+  return v;
+}
+
+template std::vector<Vec<2>> draw_mixture_velocities<2>(const std::vector<double>&, VelocityDistribution, double,
+                                                        std::uint64_t, std::uint64_t);
+template std::vector<Vec<3>> draw_mixture_velocities<3>(const std::vector<double>&, VelocityDistribution, double,
+                                                        std::uint64_t, std::uint64_t);
+
 template std::vector<Vec<2>> draw_velocities<2>(std::size_t, VelocityDistribution, double, double, std::uint64_t,
                                                 std::uint64_t);
 template std::vector<Vec<3>> draw_velocities<3>(std::size_t, VelocityDistribution, double, double, std::uint64_t,

@@ -19,4 +19,11 @@ template <int D>
 std::vector<Vec<D>> draw_velocities(std::size_t n, VelocityDistribution dist, double T0, double mass,
                                     std::uint64_t seed, std::uint64_t realisation);
 
+// A mixture: particle i of mass masses[i]. The components are drawn as for one species of unit
+// mass (the same stream), divided by sqrt(m_i) so that every species starts at T0 on average, the
+// mass-averaged velocity is removed and all are scaled by one factor to sum_i m_i |v_i|^2 = d N T0.
+template <int D>
+std::vector<Vec<D>> draw_mixture_velocities(const std::vector<double>& masses, VelocityDistribution dist, double T0,
+                                            std::uint64_t seed, std::uint64_t realisation);
+
 }  // namespace haff::md

@@ -11,10 +11,21 @@
 
 namespace haff::md {
 
-// V = (1/N) sum_i v_i, summed in memory order.
+// V = (1/N) sum_i v_i, summed in memory order; with species the mass-averaged velocity
+// u = sum_i m_i v_i / sum_i m_i, the frame of a mixture's temperatures.
 template <int D>
 [[nodiscard]] Vec<D> mean_velocity(const View<D>& view) {
   Vec<D> V{};
+  if (view.has_species()) {
+    double M = 0.0;
+    for (std::size_t i = 0; i < view.size(); ++i) {
+      const double m = view.mass(i);
+      for (int k = 0; k < D; ++k) V[k] += m * view.velocity(i)[k];
+      M += m;
+    }
+    for (int k = 0; k < D; ++k) V[k] /= M;
+    return V;
+  }
   for (std::size_t i = 0; i < view.size(); ++i)
     for (int k = 0; k < D; ++k) V[k] += view.velocity(i)[k];
   for (int k = 0; k < D; ++k) V[k] /= static_cast<double>(view.size());

@@ -92,6 +92,10 @@ class PressureRecorder final : public OneTimeRecorder<D> {
   static double temperature_of(const View<D>& view) {
     const Vec<D> V = mean_velocity(view);
     double s = 0.0;
+    if (view.has_species()) {  // a mixture: sum_s x_s T_s
+      for (std::size_t i = 0; i < view.size(); ++i) s += view.mass(i) * norm2<D>(relative_velocity(view, i, V));
+      return s / (D * static_cast<double>(view.size()));
+    }
     for (std::size_t i = 0; i < view.size(); ++i) s += norm2<D>(relative_velocity(view, i, V));
     return view.mass() * s / (D * static_cast<double>(view.size()));
   }

@@ -15,6 +15,7 @@
 #include "md/observers/pressure.hpp"
 #include "md/observers/rotational_temperature.hpp"
 #include "md/observers/sonine_coefficients.hpp"
+#include "md/observers/species_temperature.hpp"
 #include "md/observers/spin_moments.hpp"
 #include "md/observers/structure_factor.hpp"
 #include "md/observers/transverse_correlation.hpp"
@@ -60,6 +61,34 @@ ObservableEntry two_time(std::string name, std::string summary, std::vector<Seri
   e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
     constexpr int D = decltype(d)::value;
     return std::make_unique<R<D>>(s.clock, s.waiting, s.lags);
+  });
+  return e;
+}
+
+// A one-time observable with values per species (a mixture's), recorded by R<D>(clock, points, S);
+// each sample is [species] (per_species == 1: the components are the species' names) or
+// [species][per_species] (the components are `each`, and the description names the species in
+// order).
+template <template <int> class R>
+ObservableEntry per_species(std::string name, std::string description, std::string units, std::size_t per_species,
+                            std::string each) {
+  ObservableEntry e;
+  e.name = name;
+  e.kind = ObservableKind::one_time;
+  e.summary = description;
+  e.series = [=](const RecorderOptions& o) {
+    std::vector<std::size_t> shape{o.species.size()};
+    if (per_species > 1) shape.push_back(per_species);
+    std::string names;
+    for (std::size_t k = 0; k < o.species.size(); ++k)
+      names += (k ? ", " : "") + (o.species[k].empty() ? std::string("the one species") : o.species[k]);
+    if (per_species == 1) return std::vector<SeriesSpec>{SeriesSpec{name, shape, description, units, names, {}}};
+    return std::vector<SeriesSpec>{
+        SeriesSpec{name, shape, description + "; species in the order " + names, units, each, {}}};
+  };
+  e.factory = in_both_dimensions([](auto d, const RecorderSetup& s) {
+    constexpr int D = decltype(d)::value;
+    return std::make_unique<R<D>>(s.clock, s.points, s.options.species.size());
   });
   return e;
 }
@@ -218,7 +247,20 @@ std::vector<ObservableEntry> build_registry() {
   r.push_back(one_time<TauRecorder>("tau", "tau = 2 C / N, collisions per particle since production began", "1"));
   r.push_back(one_time<CollisionCountRecorder>("collisions", "collision count C since production began", "1"));
   r.push_back(one_time<TemperatureRecorder>(
-      "temperature", "granular temperature T = m <|v - V|^2> / d, centre-of-mass frame (V the mean velocity)", energy));
+      "temperature",
+      "granular temperature T = m <|v - V|^2> / d, centre-of-mass frame (V the mean velocity); of a mixture "
+      "sum_i m_i |v_i - u|^2 / (d N) = sum_s x_s T_s (u the mass-averaged velocity)",
+      energy));
+  r.push_back(per_species<SpeciesTemperatureRecorder>(
+      "species_temperature",
+      "temperature of each species of a mixture, T_s = m_s <|v - u|^2>_s / d with u the mass-averaged velocity; "
+      "`temperature` is sum_s x_s T_s (one species: T)",
+      energy, 1, ""));
+  r.push_back(per_species<SpeciesVelocityMomentsRecorder>(
+      "species_velocity_moments",
+      "moments of c = v - u over each species of a mixture (u the mass-averaged velocity) and its Sonine "
+      "coefficient a2_s",
+      "length^2 / time^2, length^4 / time^4, 1", 3, "<c^2>_s, <c^4>_s, a2_s = d/(d+2) <c^4>_s/<c^2>_s^2 - 1"));
   r.push_back(
       needing({.spins = true},
               one_time<RotationalTemperatureRecorder>(

@@ -48,6 +48,8 @@ struct RecorderOptions {
   std::vector<double> box_edges;  // the box (system.d of them); the velocity-field recorders' lattice
   double sigma = 1.0;
   StructureOptions structure;
+  // The species of a mixture, in the order of system.species (one unnamed species: {""}).
+  std::vector<std::string> species{""};
 };
 
 // What a factory needs: the options and where to sample.

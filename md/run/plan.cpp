@@ -21,6 +21,7 @@ RecorderOptions recorder_options(const config::RunConfig& c) {
   if (c.system.N > 0 && (c.system.n || c.system.box)) o.box_edges = c.system.box_edges();
   o.sigma = c.system.sigma;
   o.structure = c.sampling.structure;
+  if (c.system.species_name) o.species = *c.system.species_name;
   return o;
 }
 

@@ -19,10 +19,12 @@
 #include "md/common/state_arrays.hpp"
 #include "md/config/config.hpp"
 #include "md/config/schema.hpp"
+#include "md/config/species.hpp"
 #include "md/dsmc/instances.hpp"
 #include "md/edmd/instances.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/init/velocities.hpp"
+#include "theory/closed_form/mixture_statics.hpp"
 
 namespace haff::md::run {
 
@@ -49,6 +51,7 @@ inline ThermostatParameters thermostat_parameters(const config::RunConfig& c, st
   p.A = c.thermostat.A;
   p.dt = c.thermostat.dt.value_or(p.dt);  // set whenever the thermostat kicks (md/config/validate.cpp)
   p.noise = c.thermostat.noise;
+  p.scaling = c.thermostat.noise_scaling;
   p.seed = static_cast<std::uint64_t>(c.system.seed);
   p.realisation = static_cast<std::uint32_t>(realisation);
   return p;
@@ -81,8 +84,9 @@ inline dsmc::Parameters dsmc_parameters(const config::RunConfig& c, std::int64_t
   p.mass = c.system.mass;
   p.restitution = 1.0;
   if (c.dsmc.kernel == config::DsmcKernel::hard_sphere) {
-    if (!c.dsmc.chi) throw std::invalid_argument("dsmc.chi is not set (a resolved configuration has it)");
-    p.chi = *c.dsmc.chi;
+    if (!c.dsmc.chi && !c.system.has_species())
+      throw std::invalid_argument("dsmc.chi is not set (a resolved configuration has it)");
+    p.chi = c.dsmc.chi.value_or(1.0);  // a mixture's pairs have their own (below)
   } else {
     if (!c.dsmc.maxwell_frequency)
       throw std::invalid_argument("dsmc.maxwell_frequency is not set (a resolved configuration has it)");
@@ -91,7 +95,46 @@ inline dsmc::Parameters dsmc_parameters(const config::RunConfig& c, std::int64_t
   p.seed = static_cast<std::uint64_t>(c.system.seed);
   p.realisation = static_cast<std::uint64_t>(realisation);
   p.track_positions = c.dsmc.track_positions;
+  if (c.system.has_species()) {
+    // A mixture (md/dsmc/simulation_mixture.hpp): each pair's chi_ij from the mixture's contact
+    // values at its packing fraction unless dsmc.chi gives every pair's; restitution 1 for the
+    // equilibration (start_production sets the configured matrix).
+    const config::SpeciesTable t = config::species_table(c);
+    const std::size_t S = t.size();
+    auto& m = p.mixture;
+    m.mass = t.mass;
+    m.sigma = t.sigma;
+    for (auto k : t.count) m.count.push_back(static_cast<std::uint32_t>(k));
+    m.restitution.assign(S * S, 1.0);
+    m.scaling = c.thermostat.noise_scaling;
+    if (c.dsmc.chi)
+      m.chi.assign(S * S, *c.dsmc.chi);
+    else
+      m.chi = theory::closed_form::mixture_contact_values(static_cast<int>(c.system.d), p.number_density, t.fractions(),
+                                                          t.sigma);
+    p.mass = t.mean_mass();
+    double sigma = 0.0;
+    for (std::size_t s = 0; s < S; ++s) sigma += t.fractions()[s] * t.sigma[s];
+    p.sigma = sigma;
+    p.chi = 1.0;  // unused: every pair has its own
+    if (c.dsmc.kernel == config::DsmcKernel::maxwell) m.chi.assign(S * S, 1.0);
+  }
   return p;
+}
+
+// The initial velocities of realisation r: one species as md::draw_velocities, a mixture with
+// md::draw_mixture_velocities (every species at T0, zero momentum with the masses).
+template <int D>
+std::vector<Vec<D>> dsmc_initial_velocities(const config::RunConfig& c, std::int64_t r) {
+  if (!c.system.has_species())
+    return draw_velocities<D>(static_cast<std::size_t>(c.system.N), c.initial.velocity, c.initial.T0, c.system.mass,
+                              static_cast<std::uint64_t>(c.system.seed), static_cast<std::uint64_t>(r));
+  const config::SpeciesTable t = config::species_table(c);
+  std::vector<double> masses;
+  for (std::size_t s = 0; s < t.size(); ++s)
+    masses.insert(masses.end(), static_cast<std::size_t>(t.count[s]), t.mass[s]);
+  return draw_mixture_velocities<D>(masses, c.initial.velocity, c.initial.T0, static_cast<std::uint64_t>(c.system.seed),
+                                    static_cast<std::uint64_t>(r));
 }
 
 // The initial state of realisation r of an event-driven run (either engine scheme).
@@ -130,15 +173,16 @@ struct SolverOps<dsmc::Simulation<D, Kernel, Thermostat, Rule>> {
   static constexpr int dimension = D;
 
   static std::unique_ptr<Sim> build(const config::RunConfig& c, std::int64_t r) {
-    const auto v =
-        draw_velocities<D>(static_cast<std::size_t>(c.system.N), c.initial.velocity, c.initial.T0, c.system.mass,
-                           static_cast<std::uint64_t>(c.system.seed), static_cast<std::uint64_t>(r));
-    return std::make_unique<Sim>(v, dsmc_parameters(c, r), make_thermostat<Thermostat>(c, r), make_rule<Rule>(c));
+    return std::make_unique<Sim>(dsmc_initial_velocities<D>(c, r), dsmc_parameters(c, r),
+                                 make_thermostat<Thermostat>(c, r), make_rule<Rule>(c));
   }
   static std::unique_ptr<Sim> restore(const StateArrays& s, const config::RunConfig& c, std::int64_t r) {
     return std::make_unique<Sim>(s, make_thermostat<Thermostat>(c, r), make_rule<Rule>(c));
   }
-  static void start_production(Sim& sim, const config::RunConfig& c) { start_production_rule(sim.rule(), c); }
+  static void start_production(Sim& sim, const config::RunConfig& c) {
+    start_production_rule(sim.rule(), c);
+    if (c.system.has_species()) sim.set_restitution_matrix(config::species_table(c).restitution);
+  }
 };
 
 }  // namespace haff::md::run

@@ -28,6 +28,9 @@ struct ThermostatParameters {
   double A = 0.001;  // noise strength (the paper: 0.001)
   double dt = 1.0;   // time between kicks (see md/thermostats/defaults.hpp)
   NoiseDistribution noise = NoiseDistribution::uniform;
+  // How the kicks act on a mixture's species (md/dsmc/simulation.hpp applies it; one species: no
+  // effect).
+  NoiseScaling scaling = NoiseScaling::force;
   bool remove_centre_of_mass = true;
   std::uint64_t seed = 1;
   std::uint32_t realisation = 0;
@@ -47,6 +50,8 @@ struct ThermostatParameters {
 inline constexpr ParameterKey noise_strength_key{"thermostat.A", Need::optional, "0.01"};
 inline constexpr ParameterKey kick_interval_key{"thermostat.dt", Need::required, "0.05"};
 inline constexpr ParameterKey noise_distribution_key{"thermostat.noise", Need::optional, "\"gaussian\""};
+// How global kicks act on a mixture's species ("force" or "velocity").
+inline constexpr ParameterKey noise_scaling_key{"thermostat.noise_scaling", Need::optional, "\"force\""};
 
 template <class T, int D>
 concept ThermostatFor = requires(T thermostat, const T& cthermostat, std::uint32_t i, double t, Vec<D>& v,

@@ -31,7 +31,7 @@ template <int D>
 class WhiteNoise {
  public:
   static constexpr const char* name = "white_noise";
-  static constexpr std::array keys{noise_strength_key, kick_interval_key, noise_distribution_key};
+  static constexpr std::array keys{noise_strength_key, kick_interval_key, noise_distribution_key, noise_scaling_key};
   static constexpr bool has_global_actions = true;
   static constexpr bool has_particle_events = false;
   static constexpr bool global_action_changes_all = true;

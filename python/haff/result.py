@@ -151,6 +151,8 @@ class Series:
         names = []
         for axis, size in enumerate(extra):
             name = "component" if axis == len(extra) - 1 else ("shell" if axis == 0 else f"axis{axis}")
+            if axis == 0 and len(extra) > 1 and self.name.startswith("species_"):
+                name = "species"  # a mixture's [species][component] series
             names.append(name)
             if name == "component":
                 labels = _components(self.attributes, size)

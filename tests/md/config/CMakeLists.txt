@@ -1,7 +1,7 @@
 # Configuration: loading, errors naming their keys, overrides, serialisation, examples, docs.
 haff_add_gtest(haff-test-config
   SOURCES test_load.cpp test_errors.cpp test_serialise.cpp test_grid.cpp test_examples.cpp test_viscoelastic.cpp
-    test_declared_keys.cpp test_work_estimate.cpp
+    test_declared_keys.cpp test_work_estimate.cpp test_species.cpp
   LIBS haff::md)
 target_compile_definitions(haff-test-config PRIVATE HAFF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -121,7 +121,9 @@ std::string example_of(const std::string& path) {
 TEST(DeclaredKeys, ParametersGivenToAnotherRuleAreRefused) {
   int refused = 0;
   for (const auto& spec : schema()) {
-    if (!spec.refused_when_unused) continue;
+    // Rule parameters (the keys whose effect the rule decides); a mixture's keys are refused
+    // without species (tests/md/config/test_species.cpp).
+    if (!spec.refused_when_unused || !spec.used_when || spec.used_when->subject != "production.rule") continue;
     ++refused;
     ASSERT_FALSE(example_of(spec.path).empty()) << spec.path;
     for_each_type<Rules<3>>([&]<std::size_t, class Rule>() {

@@ -25,11 +25,12 @@ void expect_single_error(const std::vector<std::string>& overrides, const std::s
 TEST(ConfigErrors, UnknownKeyIsNamedWithSuggestionAndAllowedKeys) {
   expect_single_error(std::string(minimal_toml) + "[thermostat]\nkindd = \"none\"\n", {},
                       "unknown key \"thermostat.kindd\" (did you mean \"thermostat.kind\"?); [thermostat] allows: "
-                      "kind, A, dt, noise (test.toml:9)");
-  expect_single_error({"production.rr=0.5"},
-                      "unknown key \"production.rr\" (did you mean \"production.r\"?); "
-                      "[production] allows: rule, r, t_c, beta, viscoelastic_b, tau_max, t_max, collisions_max "
-                      "(--set)");
+                      "kind, A, dt, noise, noise_scaling (test.toml:9)");
+  expect_single_error(
+      {"production.rr=0.5"},
+      "unknown key \"production.rr\" (did you mean \"production.r\"?); "
+      "[production] allows: rule, r, r_matrix, t_c, beta, viscoelastic_b, tau_max, t_max, collisions_max "
+      "(--set)");
   expect_single_error({"sampling.tau.stepp=3"}, "unknown key \"sampling.tau.stepp\"");
 }
 
