@@ -4,13 +4,12 @@
 // (docs/theory.md section 14; species 2 is the reference).
 //
 // The test mixture: d = 3, n = 0.02, equal sizes, mass ratio m1/m2 = 4, x1 = 0.5, r = 0.8 for every
-// pair (chi_ij from theory/closed_form/mixture_statics.hpp), N = 4000, 6 realisations.
+// pair (chi_ij from theory/closed_form/mixture_statics.hpp), N = 4000, 10 realisations.
 // Tolerances of the ratios: |DSMC - Maxwellian| <= |Maxwellian - first Sonine| + 3 SE, the gap
 // being how far the theory's own two levels disagree (the Maxwellian level neglects the a2_i, the
-// first Sonine level keeps them linearly; Montanero & Garzo, Granular Matter 4, 17 (2002) find
-// DSMC within about 1% of the Maxwellian ratio for mass ratios up to 4 at r >= 0.8) and SE the
-// standard error of the mean ratio over the independent realisations (each a time average over
-// many collision times).
+// first Sonine level keeps them linearly; docs/theory.md section 14 estimates the Maxwellian
+// level's error at about 1% for these parameters) and SE the standard error of the mean ratio over
+// the independent realisations (each a time average over many collision times).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -270,7 +269,7 @@ TEST(DsmcMixture, CoolingStateTemperatureRatioAgreesWithTheory) {
   const auto m = theory_mixture(sp);
   const auto maxwellian = th::mixture_cooling_state(m, th::SonineApproximation::maxwellian).temperature_fractions;
   const auto sonine = th::mixture_cooling_state(m, th::SonineApproximation::linear).temperature_fractions;
-  const auto dsmc = measured_ratio<NoThermostat<D>>(sp, 6, 10.0, 60.0, 1.0, nullptr, NoiseScaling::force);
+  const auto dsmc = measured_ratio<NoThermostat<D>>(sp, 10, 10.0, 60.0, 1.0, nullptr, NoiseScaling::force);
   check_ratio("cooling state", dsmc, maxwellian[0] / maxwellian[1], sonine[0] / sonine[1]);
 }
 
@@ -292,7 +291,7 @@ void check_heated(NoiseScaling scaling, const char* label) {
   kicks.dt = 0.05 / steady.collision_rate;  // 1/20 of the mean free time 1/(d tau/dt)
   kicks.scaling = scaling;
   kicks.seed = 29;
-  const auto dsmc = measured_ratio<WhiteNoise<D>>(sp, 6, 20.0, 80.0, 1.0, &kicks, scaling);
+  const auto dsmc = measured_ratio<WhiteNoise<D>>(sp, 10, 20.0, 80.0, 1.0, &kicks, scaling);
   check_ratio(label, dsmc, maxwellian[0], sonine[0]);
 }
 
