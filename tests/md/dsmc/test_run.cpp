@@ -169,6 +169,73 @@ TEST(DsmcRun, InterruptedAndResumedEqualsUninterrupted) {
   EXPECT_TRUE(done.results == reference.results);
 }
 
+// A heated binary mixture (md/dsmc/simulation_mixture.hpp) interrupted and resumed gives the
+// uninterrupted results bit for bit; its `temperature` is sum_s x_s T_s of `species_temperature`.
+TEST(DsmcRun, MixtureInterruptedAndResumedEqualsUninterrupted) {
+  io::test::ScratchDir dir;
+  const char* mixture_toml = R"(
+[system]
+d = 3
+N = 1000
+solver = "dsmc"
+[[system.species]]
+name = "heavy"
+mass = 4.0
+sigma = 1.5
+fraction = 0.3
+[[system.species]]
+name = "light"
+mass = 1.0
+sigma = 1.0
+fraction = 0.7
+[equilibration]
+tau = 3.0
+[production]
+r = [[0.8, 0.85], [0.85, 0.9]]
+tau_max = 6.0
+[thermostat]
+kind = "white_noise"
+A = 0.01
+noise_scaling = "velocity"
+[sampling]
+observables = ["time", "temperature", "species_temperature", "species_velocity_moments"]
+tau_w = []
+[sampling.tau]
+spacing = "linear"
+start = 0.0
+points = 7
+[ensemble]
+realisations = 4
+[checkpoint]
+interval = 0.0
+)";
+  const auto c = config::load_string(mixture_toml, "mixture.toml").config;
+  RunOptions plain;
+  plain.threads = 1;
+  const EnsembleRun reference = run_ensemble(c, plain);
+  RunOptions o;
+  o.threads = 2;
+  o.chunk_events = 500;
+  o.checkpoints = true;
+  o.checkpoint_path = dir.path() / "mixture.checkpoint";
+  o.interrupt_after_events = 15000;
+  const EnsembleRun first = run_ensemble(c, o);
+  ASSERT_TRUE(first.interrupted);
+  RunCheckpoint saved = read_checkpoint(*o.checkpoint_path);
+  EXPECT_FALSE(saved.in_flight.empty());
+  RunOptions again = o;
+  again.interrupt_after_events = 0;
+  again.resume = &saved;
+  const EnsembleRun done = run_ensemble(c, again);
+  ASSERT_FALSE(done.interrupted);
+  EXPECT_TRUE(done.results == reference.results);
+  const auto mean = series(reference.results, "temperature").values.summarise().mean;
+  const auto species_mean = series(reference.results, "species_temperature").values.summarise().mean;
+  ASSERT_EQ(species_mean.size(), 2 * mean.size());
+  for (std::size_t k = 0; k < mean.size(); ++k)
+    EXPECT_NEAR(mean[k], 0.3 * species_mean[2 * k] + 0.7 * species_mean[2 * k + 1], 1e-12 * mean[k]) << k;
+}
+
 // A heated hard-sphere DSMC ensemble writes the engine's result file: the same series, read back
 // equal, the configuration (solver included) stored; and it heads for the steady state.
 TEST(DsmcRun, HeatedHardSphereEnsembleWritesTheResultFile) {
