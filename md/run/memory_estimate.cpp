@@ -22,7 +22,11 @@ namespace {
 // velocities of one waiting time subtracted): the engine's arrays, cells and event calendar, and
 // the initial placement's grid. EDMD 184 (3D) and 170 (2D), DSMC 40 bytes.
 double solver_bytes_per_particle(const config::RunConfig& c) {
-  if (c.system.solver == config::Solver::dsmc) return c.dsmc.track_positions ? 40.0 + 3.0 * 8.0 : 40.0;
+  if (c.system.solver == config::Solver::dsmc) {
+    // A mixture adds each particle's one-byte species index (md/dsmc/simulation_mixture.hpp).
+    const double species = c.system.has_species() ? 1.0 : 0.0;
+    return (c.dsmc.track_positions ? 40.0 + 3.0 * 8.0 : 40.0) + species;
+  }
   return c.system.d == 3 ? 185.0 : 170.0;
 }
 
