@@ -207,6 +207,11 @@ class Reader {
   void read_species(const toml::array& tables) {
     static const std::vector<std::string> keys{"name", "mass", "sigma", "fraction", "N"};
     const std::size_t errors_before = errors.size();
+    if (tables.empty()) {
+      fail(*find_key("system.species.name"),
+           "system.species is empty: give one [[system.species]] table per species, or leave it out for one species");
+      return;
+    }
     std::map<std::string, std::vector<const toml::node*>> columns;
     for (std::size_t i = 0; i < tables.size(); ++i) {
       const toml::node& item = *tables.get(i);

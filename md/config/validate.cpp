@@ -362,6 +362,13 @@ class Checks {
           }
       }
     } else {
+      for (std::size_t i = 0; i < S; ++i)
+        if ((*s.species_N)[i] != std::floor((*s.species_N)[i])) {
+          error(fmt::format("system.species.N[{}] = {} is not a whole number of particles", i,
+                            format_real((*s.species_N)[i])),
+                {"system.species.N"});
+          return;
+        }
       const double sum = std::accumulate(s.species_N->begin(), s.species_N->end(), 0.0);
       if (clean({"system.N"}) && sum != static_cast<double>(s.N)) {
         error(fmt::format("system.species.N sums to {} particles but system.N = {}: the counts must add up to N",

@@ -104,6 +104,17 @@ TEST(SpeciesConfig, SpeciesPropertiesAreCheckedNamingTheirKeys) {
                "system.species[1].mass = \"heavy\" has the wrong type");
   expect_error(mixture(replaced(two, "sigma = 2.0", "colour = 2")), "unknown key \"system.species[1].colour\"");
   expect_error(mixture(replaced(two, "mass = 4.0\n", "")), "system.species[1].mass is missing");
+  expect_error("[system]\nN = 100\nsolver = \"dsmc\"\nspecies = []\n[production]\nr = 0.9\ntau_max = 1.0\n",
+               "system.species is empty");
+  // The stored (column) form is checked too.
+  expect_error(
+      "[system]\nN = 100\nsolver = \"dsmc\"\n[system.species]\nname = [\"a\", \"b\"]\nmass = [1.0, "
+      "2.0]\nsigma = [1.0, 1.0]\nN = [30.5, 69.5]\n[production]\nr = 0.9\ntau_max = 1.0\n",
+      "system.species.N[0] = 30.5 is not a whole number");
+  expect_error(
+      "[system]\nN = 100\nsolver = \"dsmc\"\n[system.species]\nname = [\"a\", \"b\"]\nmass = [1.0]\n"
+      "sigma = [1.0, 1.0]\nN = [30, 70]\n[production]\nr = 0.9\ntau_max = 1.0\n",
+      "system.species.mass has 1 entries but system.species.name has 2");
   const std::string one = two.substr(0, two.find("[[system.species]]", 5));
   expect_error(mixture(one), "system.species has 1 species: a mixture needs at least two");
   // The packing fraction counts every diameter: sigma = 6 at n = 0.02 is beyond close packing.
