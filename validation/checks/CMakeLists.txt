@@ -10,4 +10,5 @@ target_sources(haff_validation PRIVATE
   structure.cpp
   viscoelastic.cpp
   rough.cpp
+  mixture.cpp
 )

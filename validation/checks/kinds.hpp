@@ -18,5 +18,6 @@ std::vector<CheckKind> vacf_kinds();          // vacf.cpp: the velocity autocorr
 std::vector<CheckKind> heated_kinds();        // heated.cpp: the temperature, heated and along transients
 std::vector<CheckKind> instability_kinds();   // instability.cpp: the homogeneity of free cooling
 std::vector<CheckKind> structure_kinds();     // structure.cpp: the velocity field
+std::vector<CheckKind> mixture_kinds();       // mixture.cpp: granular mixtures
 
 }  // namespace haff::validation::checks

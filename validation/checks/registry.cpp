@@ -9,7 +9,7 @@ const std::vector<CheckKind>& check_kinds() {
     using namespace checks;
     std::vector<CheckKind> all;
     for (auto family : {equilibrium_kinds, cooling_kinds, viscoelastic_kinds, rough_kinds, vacf_kinds, heated_kinds,
-                        instability_kinds, structure_kinds})
+                        instability_kinds, structure_kinds, mixture_kinds})
       for (auto& kind : family()) all.push_back(std::move(kind));
     return all;
   }();
