@@ -31,6 +31,7 @@
 #include "app/commands/bench_thermostat.hpp"
 #include "app/commands/commands.hpp"
 #include "app/commands/process_stats.hpp"
+#include "md/common/scheme_stats.hpp"
 #include "md/init/initial_state.hpp"
 #include "md/init/placement.hpp"
 
@@ -85,12 +86,6 @@ md::config::RunConfig engine_bench_config(const EngineBenchOptions& o) {
   return bench_configuration(toml, overrides);
 }
 
-// The windowed engine (md/edmd/windows/) reports its windows.
-template <class Sim>
-constexpr bool is_windowed = requires(const Sim& s) {
-  s.windows_started();
-};
-
 // The engine as the run driver builds it, with the benchmark's tuning options, which no
 // configuration key sets (without them: exactly the run driver's build).
 template <class Sim>
@@ -102,7 +97,7 @@ std::unique_ptr<Sim> build_engine(const md::config::RunConfig& c, const EngineBe
   auto rule = md::run::make_rule<typename Sim::rule_type>(c);
   auto thermostat = md::run::make_thermostat<typename Sim::thermostat_type>(c, 0);
   md::EngineOptions opt;
-  if constexpr (is_windowed<Sim>) {
+  if constexpr (md::scheme_name<Sim> == "windows") {
     md::windows::WindowOptions w;
     w.cell_edge = o.cell_edge;
     w.window_mean_free_times = o.window;
@@ -126,16 +121,8 @@ nlohmann::json bench_engine(const md::config::RunConfig& c, const EngineBenchOpt
   equilibrate_and_start_production(
       engine, c, [&](Sim& sim, double tau) { progress.run_to_tau(sim, N, tau, "elastic equilibration"); });
 
-  constexpr bool windowed = is_windowed<Sim>;
-  double rebuild0 = 0.0;
-  std::uint64_t windows0 = 0, reboxes0 = 0, tests0 = 0, filtered0 = 0;
-  if constexpr (windowed) {
-    rebuild0 = engine.rebuild_seconds();
-    windows0 = engine.windows_started();
-    reboxes0 = engine.reboxes();
-    tests0 = engine.pair_tests();
-    filtered0 = engine.filter_tests();
-  }
+  constexpr bool windowed = md::scheme_name<Sim> == "windows";
+  const auto before = engine.scheme_stats();
   const bool phase_peak = reset_peak_rss();
   const double cpu0 = process_cpu_seconds();
   const auto wall0 = std::chrono::steady_clock::now();
@@ -147,15 +134,10 @@ nlohmann::json bench_engine(const md::config::RunConfig& c, const EngineBenchOpt
   const auto coll = static_cast<double>(k.collisions);
   const auto ev = static_cast<double>(k.events);
   const std::uint64_t rss = peak_rss_bytes();
-  double cell_edge = 0.0;
-  if constexpr (windowed) {
-    cell_edge = engine.cell_edge();
-  } else {
-    cell_edge = engine.grid().edge[0];
-  }
+  const auto stats = engine.scheme_stats();
   nlohmann::json j = {
       {"benchmark", "engine"},
-      {"scheme", windowed ? "windows" : "cells"},
+      {"scheme", stats.scheme},
       {"d", D},
       {"N", N},
       {"n", c.system.number_density()},
@@ -163,7 +145,7 @@ nlohmann::json bench_engine(const md::config::RunConfig& c, const EngineBenchOpt
       {"rule", c.production.rule.name()},
       {"placement", config::name(c.initial.placement)},
       {"equilibration_tau", c.equilibration.tau},
-      {"cell_edge", cell_edge},
+      {"cell_edge", stats.cell_edge},
       {"collisions", k.collisions},
       {"events", k.events},
       {"crossings", k.crossings},
@@ -189,12 +171,12 @@ nlohmann::json bench_engine(const md::config::RunConfig& c, const EngineBenchOpt
   if constexpr (windowed) {
     // Where the windowed scheme's time goes: window starts (binning and all-pairs tests) against
     // the events in mid-window.
-    const double rebuild = engine.rebuild_seconds() - rebuild0;
+    const double rebuild = stats.rebuild_seconds - before.rebuild_seconds;
     j["window_mean_free_times"] = o.window > 0.0 ? o.window : md::windows::default_window_mean_free_times;
-    j["windows"] = engine.windows_started() - windows0;
-    j["reboxes"] = engine.reboxes() - reboxes0;
-    j["pair_tests_per_collision"] = static_cast<double>(engine.pair_tests() - tests0) / coll;
-    j["filter_tests_per_collision"] = static_cast<double>(engine.filter_tests() - filtered0) / coll;
+    j["windows"] = stats.windows - before.windows;
+    j["reboxes"] = stats.reboxes - before.reboxes;
+    j["pair_tests_per_collision"] = static_cast<double>(stats.pair_tests - before.pair_tests) / coll;
+    j["filter_tests_per_collision"] = static_cast<double>(stats.filter_tests - before.filter_tests) / coll;
     j["rebuild_fraction"] = cpu > 0.0 ? rebuild / cpu : 0.0;
   }
   return j;

@@ -122,7 +122,7 @@ void Simulation<D, Kernel, Thermostat, Rule>::mixture_refresh() {
 }
 
 template <int D, class Kernel, class Thermostat, class Rule>
-RunResult Simulation<D, Kernel, Thermostat, Rule>::run_mixture() {
+RunResult Simulation<D, Kernel, Thermostat, Rule>::run_mixture(const StopCondition& stop) {
   StopReason reason{};
   for (;;) {
     if (next_candidate(reason)) return {reason};
@@ -160,12 +160,12 @@ RunResult Simulation<D, Kernel, Thermostat, Rule>::run_mixture() {
     }
     if (accept) {
       collide_mixture(i, j, g, g2);
-      if (ctr_.collisions >= collision_mark_) {
+      if (ctr_.collisions >= marks_.collisions()) {
         now_ = candidate_time();
         if (on_collision_mark(reason)) return {reason};
       }
     }
-    if (ctr_.events >= stop_.events) {
+    if (ctr_.events >= stop.events) {
       now_ = candidate_time();
       return {StopReason::events};
     }
@@ -176,7 +176,7 @@ template <int D, class Kernel, class Thermostat, class Rule>
 void Simulation<D, Kernel, Thermostat, Rule>::collide_mixture(std::uint32_t i, std::uint32_t j, const Vec<D>& g,
                                                               double g2) {
   const Impact<D> imp = Kernel::sample(g, g2, rng_);
-  const bool observed = !collision_observers_.empty();
+  const bool observed = marks_.observes_collisions();
   if (p_.track_positions || observed) {
     now_ = candidate_time();
     if (p_.track_positions) {
@@ -213,7 +213,7 @@ void Simulation<D, Kernel, Thermostat, Rule>::collide_mixture(std::uint32_t i, s
       c.separation[k] = gn > 0.0 ? -sigma * imp.gn_n[k] / gn : 0.0;
       c.impulse[k] = -mu * (1.0 + e) * imp.gn_n[k];
     }
-    for (auto* o : collision_observers_) o->on_collision(c);
+    marks_.notify(c);
   }
   if constexpr (Kernel::rate_depends_on_g) {
     bool restart = mixture_raise_bound(i);

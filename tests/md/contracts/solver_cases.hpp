@@ -44,13 +44,13 @@ struct Dsmc {
   static constexpr const char *solver = "dsmc", *section = "dsmc", *keys = "kernel = \"hard-sphere\"\n";
 };
 
-// The configuration of a case: a small gas, the solver's keys, and every key of the rule and the
-// thermostat that has an example, in its section.
+// The configuration of a case: a small gas (N particles), the solver's keys, and every key of the
+// rule and the thermostat that has an example, in its section.
 template <int D, class Solver, class Rule, class Thermostat>
-std::string case_toml() {
+std::string case_toml(std::size_t N = 400) {
   std::map<std::string, std::string> sections;
-  sections["system"] = "d = " + std::to_string(D) + "\nN = 400\nn = " + (D == 3 ? "0.05" : "0.1") +
-                       "\nseed = 5\nsolver = \"" + Solver::solver + "\"\n";
+  sections["system"] = "d = " + std::to_string(D) + "\nN = " + std::to_string(N) +
+                       "\nn = " + (D == 3 ? "0.05" : "0.1") + "\nseed = 5\nsolver = \"" + Solver::solver + "\"\n";
   sections[Solver::section] = Solver::keys;
   sections["equilibration"] = "tau = 2.0\n";
   sections["production"] = std::string("tau_max = 6.0\nrule = \"") + Rule::name + "\"\n";
@@ -88,15 +88,16 @@ struct Join<TypeList<Ts...>> {
 template <class... As, class... Bs, class... Rest>
 struct Join<TypeList<As...>, TypeList<Bs...>, Rest...> : Join<TypeList<As..., Bs...>, Rest...> {};
 
-// Case<D, Solver, Rule, Thermostat> for every rule of RuleList the solver has and every thermostat
-// of ThermostatList.
-template <int D, class Solver, class RuleList, class ThermostatList>
+// Item<D, Solver, Rule, Thermostat> (a Case, by default) for every rule of RuleList the solver has
+// and every thermostat of ThermostatList.
+template <int D, class Solver, class RuleList, class ThermostatList,
+          template <int, class, class, class> class Item = Case>
 struct Product;
-template <int D, class Solver, class... Rules, class... Thermostats>
-struct Product<D, Solver, TypeList<Rules...>, TypeList<Thermostats...>> {
+template <int D, class Solver, class... Rules, class... Thermostats, template <int, class, class, class> class Item>
+struct Product<D, Solver, TypeList<Rules...>, TypeList<Thermostats...>, Item> {
   template <class Rule>
   using Row =
-      std::conditional_t<Solver::template has<D, Rule>, TypeList<Case<D, Solver, Rule, Thermostats>...>, TypeList<>>;
+      std::conditional_t<Solver::template has<D, Rule>, TypeList<Item<D, Solver, Rule, Thermostats>...>, TypeList<>>;
   using type = typename Join<TypeList<>, Row<Rules>...>::type;
 };
 
