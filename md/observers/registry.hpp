@@ -49,6 +49,8 @@ struct RecorderOptions {
   double sigma = 1.0;
   double shear_rate = 0.0;  // system.shear_rate of Lees-Edwards boundaries; 0: periodic
   StructureOptions structure;
+  // The species of a mixture, in the order of system.species (one unnamed species: {""}).
+  std::vector<std::string> species{""};
 };
 
 // What a factory needs: the options and where to sample.

@@ -22,6 +22,7 @@ RecorderOptions recorder_options(const config::RunConfig& c) {
   o.sigma = c.system.sigma;
   if (c.system.boundary == config::Boundary::lees_edwards && c.system.shear_rate) o.shear_rate = *c.system.shear_rate;
   o.structure = c.sampling.structure;
+  if (c.system.species_name) o.species = *c.system.species_name;
   return o;
 }
 
