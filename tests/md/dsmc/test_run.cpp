@@ -25,6 +25,7 @@
 #include "md/run/plan.hpp"
 #include "md/thermostats/defaults.hpp"
 #include "tests/md/io/scratch_dir.hpp"
+#include "tests/support/resume_test_support.hpp"
 
 namespace haff::md::run {
 namespace {
@@ -68,12 +69,7 @@ threads = 2
 interval = 0.0
 )";
 
-const io::OneTimeSeries& series(const io::EnsembleResults& r, const std::string& name) {
-  const auto it =
-      std::find_if(r.observables.begin(), r.observables.end(), [&](const auto& s) { return s.name == name; });
-  if (it == r.observables.end()) throw std::runtime_error("no series " + name);
-  return *it;
-}
+using testing::series;
 
 TEST(DsmcRun, MaxwellEnsembleRecordsTheExactDecays) {
   const auto c = config::load_string(maxwell_toml, "maxwell.toml").config;
@@ -151,21 +147,8 @@ TEST(DsmcRun, InterruptedAndResumedEqualsUninterrupted) {
   RunOptions plain;
   plain.threads = 1;
   const EnsembleRun reference = run_ensemble(c, plain);
-  RunOptions o;
-  o.threads = 2;
-  o.chunk_events = 500;
-  o.checkpoints = true;
-  o.checkpoint_path = dir.path() / "dsmc.checkpoint";
-  o.interrupt_after_events = 15000;  // inside the first two realisations
-  const EnsembleRun first = run_ensemble(c, o);
-  ASSERT_TRUE(first.interrupted);
-  RunCheckpoint saved = read_checkpoint(*o.checkpoint_path);
-  EXPECT_FALSE(saved.in_flight.empty());
-  RunOptions again = o;
-  again.interrupt_after_events = 0;
-  again.resume = &saved;
-  const EnsembleRun done = run_ensemble(c, again);
-  ASSERT_FALSE(done.interrupted);
+  const auto [saved, done] = testing::interrupt_and_resume(c, dir.path() / "dsmc.checkpoint", 500,
+                                                           15000);  // inside the first two realisations
   EXPECT_TRUE(done.results == reference.results);
 }
 
@@ -213,21 +196,7 @@ interval = 0.0
   RunOptions plain;
   plain.threads = 1;
   const EnsembleRun reference = run_ensemble(c, plain);
-  RunOptions o;
-  o.threads = 2;
-  o.chunk_events = 500;
-  o.checkpoints = true;
-  o.checkpoint_path = dir.path() / "mixture.checkpoint";
-  o.interrupt_after_events = 15000;
-  const EnsembleRun first = run_ensemble(c, o);
-  ASSERT_TRUE(first.interrupted);
-  RunCheckpoint saved = read_checkpoint(*o.checkpoint_path);
-  EXPECT_FALSE(saved.in_flight.empty());
-  RunOptions again = o;
-  again.interrupt_after_events = 0;
-  again.resume = &saved;
-  const EnsembleRun done = run_ensemble(c, again);
-  ASSERT_FALSE(done.interrupted);
+  const auto [saved, done] = testing::interrupt_and_resume(c, dir.path() / "mixture.checkpoint", 500, 15000);
   EXPECT_TRUE(done.results == reference.results);
   const auto mean = series(reference.results, "temperature").values.summarise().mean;
   const auto species_mean = series(reference.results, "species_temperature").values.summarise().mean;

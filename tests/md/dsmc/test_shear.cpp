@@ -28,6 +28,7 @@
 #include "md/run/ensemble.hpp"
 #include "md/run/plan.hpp"
 #include "tests/md/io/scratch_dir.hpp"
+#include "tests/support/resume_test_support.hpp"
 #include "theory/shear.hpp"
 
 namespace haff::md::run {
@@ -63,12 +64,7 @@ threads = 2
 interval = 0.0
 )";
 
-const io::OneTimeSeries& series(const io::EnsembleResults& r, const std::string& name) {
-  const auto it =
-      std::find_if(r.observables.begin(), r.observables.end(), [&](const auto& s) { return s.name == name; });
-  if (it == r.observables.end()) throw std::runtime_error("no series " + name);
-  return *it;
-}
+using testing::series;
 
 struct Estimate {
   double mean = 0.0, error = 0.0;
@@ -209,24 +205,10 @@ TEST(ShearCheckpoint, InterruptedAndResumedEqualsUninterrupted) {
   RunOptions plain;
   plain.threads = 1;
   const EnsembleRun reference = run_ensemble(c, plain);
-  RunOptions o;
-  o.threads = 2;
-  o.chunk_events = 700;
-  o.checkpoints = true;
-  o.checkpoint_path = dir.path() / "shear.checkpoint";
-  o.interrupt_after_events = 60000;
-  const EnsembleRun first = run_ensemble(c, o);
-  ASSERT_TRUE(first.interrupted);
-  RunCheckpoint saved = read_checkpoint(*o.checkpoint_path);
-  EXPECT_FALSE(saved.in_flight.empty());
+  const auto [saved, done] = testing::interrupt_and_resume(c, dir.path() / "shear.checkpoint", 700, 60000);
   bool sheared = false;  // a realisation stopped in production carries the shear's state
   for (const auto& [r, state] : saved.in_flight) sheared = sheared || state.has("dsmc/shear");
   EXPECT_TRUE(sheared);
-  RunOptions again = o;
-  again.interrupt_after_events = 0;
-  again.resume = &saved;
-  const EnsembleRun done = run_ensemble(c, again);
-  ASSERT_FALSE(done.interrupted);
   EXPECT_TRUE(done.results == reference.results);
 }
 
